@@ -1,0 +1,19 @@
+"""symmoor: global performance and mooring analysis of a spar with viscoelastic polyester lines.
+
+One symbolic CasADi DAE (spar, catenary-table interpolants, rope states) serves IDAS time
+integration, linearisation and the optimal choice of the relaxation time tau.
+Method: OMAE2010-20040 (Kim, Kyoung & Sablok), "Application of a viscoelastic model for
+polyester mooring".
+"""
+
+from .dae import Block, Dae, assemble
+from .errors import CaseError, ModelError, SolverError, SymmoorError
+from .material import SLS, Wiechert
+from .simulate import SimResult, Switch, simulate
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Block", "Dae", "assemble", "SLS", "Wiechert", "simulate", "SimResult", "Switch",
+    "CaseError", "ModelError", "SolverError", "SymmoorError", "__version__",
+]

@@ -1,0 +1,238 @@
+"""Time integration of any :class:`~symmoor.dae.Dae` with IDAS on an output grid.
+
+Inputs ``u`` are given at the output times and either held over each interval (``"hold"``)
+or interpolated linearly inside it (``"linear"``, exact piecewise-linear forcing, done by
+carrying the interval's start value, slope and start time as held integrator inputs).
+Consistent initial algebraic values come from an explicit Newton rootfinder on the same
+Function. Parameter switches at given times (a line breaking) restart the integrator with
+the states carried over unchanged and the algebraic variables re-solved.
+"""
+
+from __future__ import annotations
+
+import re
+import time as _time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+
+from .dae import Dae
+from .errors import SolverError
+
+__all__ = ["SimResult", "simulate", "consistent_z", "Switch"]
+
+
+@dataclass(frozen=True)
+class Switch:
+    """Parameter change at time ``t`` [s]: ``{qualified parameter name: new value}``."""
+
+    t: float
+    values: Mapping[str, float]
+
+
+@dataclass(frozen=True)
+class SimResult:
+    """Trajectories on the output grid; rows are times.
+
+    Attributes
+    ----------
+    t
+        Output times [s], shape ``(n,)``.
+    x, z, out
+        States, algebraic variables and outputs, shapes ``(n, nx)``, ``(n, nz)``, ``(n, nout)``.
+    p
+        Parameter vector in force at the start.
+    dae
+        The model, for names and units.
+    stats
+        Solver statistics summed over integrator calls (``nsteps``, ``nfevals``, ...).
+    wall_s
+        Wall time of the integration [s] (building excluded).
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    z: np.ndarray
+    out: np.ndarray
+    p: np.ndarray
+    dae: Dae
+    stats: dict = field(default_factory=dict)
+    wall_s: float = 0.0
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        """Time series of a state, algebraic variable or output by qualified name."""
+        kind, sl = self.dae.find(name)
+        if kind in ("p", "u"):
+            raise KeyError(f"{name!r} is a {kind!r} entry; SimResult holds x, z and out")
+        arr = {"x": self.x, "z": self.z, "out": self.out}[kind][:, sl]
+        return arr[:, 0] if arr.shape[1] == 1 else arr
+
+
+def consistent_z(dae: Dae, x, p, u, t: float = 0.0, z_guess=None) -> np.ndarray:
+    """Algebraic values that satisfy ``alg(x, z, p, u, t) = 0``, by Newton on the model Function.
+
+    Raises
+    ------
+    SolverError
+        When Newton does not converge; the message gives the residual names.
+    """
+    nz = dae.size("z")
+    if nz == 0:
+        return np.zeros(0)
+    z = ca.MX.sym("z", nz)
+    _, alg, _ = dae.f(ca.DM(x), z, ca.DM(p), ca.DM(u), t)
+    rf = ca.rootfinder("z0", "newton", ca.Function("g", [z], [alg]),
+                       {"abstol": 1e-10, "max_iter": 100, "error_on_fail": True})
+    guess = dae.vector("z") if z_guess is None else np.asarray(z_guess, float)
+    try:
+        return np.asarray(rf(guess)).ravel()
+    except RuntimeError as err:
+        raise SolverError(f"no consistent algebraic state for model {dae.name!r} at t = {t} s "
+                          f"(algebraic variables {list(dae.names['z'])}): {err}") from None
+
+
+def _time_reached(msg: str) -> float | None:
+    m = re.findall(r"t\s*=\s*([-+0-9.eE]+)", msg)
+    try:
+        return float(m[-1]) if m else None
+    except ValueError:
+        return None
+
+
+def _input_matrix(dae: Dae, t: np.ndarray, u) -> np.ndarray:
+    """Inputs as an ``(n_t, nu)`` array from defaults, a mapping or an array."""
+    nu = dae.size("u")
+    if u is None or isinstance(u, Mapping):
+        base = dae.vector("u", {k: v for k, v in (u or {}).items() if np.size(v) == 1}) if nu else \
+            np.zeros(0)
+        U = np.tile(base, (len(t), 1))
+        for k, v in (u or {}).items():
+            if np.size(v) != 1:
+                v = np.asarray(v, float)
+                if v.shape[0] != len(t):
+                    raise ValueError(f"input {k!r}: {v.shape[0]} values for {len(t)} output times")
+                U[:, dae.index("u", k)] = v.reshape(len(t), -1)
+        return U
+    U = np.asarray(u, float)
+    if U.shape != (len(t), nu):
+        raise ValueError(f"inputs must have shape (n_times, nu) = ({len(t)}, {nu}), got {U.shape}")
+    return U
+
+
+def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = None,
+             p: Mapping | np.ndarray | None = None, u=None, u_mode: str = "hold",
+             switches: Sequence[Switch] = (), rtol: float = 1e-8, atol: float = 1e-8,
+             z0=None, options: Mapping | None = None) -> SimResult:
+    """Integrate ``dae`` with IDAS from ``t[0]`` and return states and outputs at every ``t``.
+
+    Parameters
+    ----------
+    dae
+        The model.
+    t
+        Increasing output times [s]; the first is the start time.
+    x0, p
+        Initial states and parameters: a mapping of qualified names (others take the
+        model's defaults) or a full vector.
+    u
+        Inputs at the output times: ``None`` (defaults), a mapping name -> scalar or
+        ``(n_t,)`` series, or an ``(n_t, nu)`` array.
+    u_mode
+        ``"hold"``: ``u[k]`` holds on ``[t_k, t_k+1)``; ``"linear"``: interpolated linearly.
+    switches
+        Parameter changes at given times, applied in order; each time must lie strictly
+        inside the run and is added to the output grid if absent.
+    rtol, atol
+        Relative tolerance and absolute tolerance per unit of each variable's nominal value.
+    z0
+        Guess for the initial algebraic variables (re-solved for consistency).
+    options
+        Extra ``casadi.integrator`` options (e.g. JIT settings).
+
+    Raises
+    ------
+    SolverError
+        When IDAS fails: the message states the time reached and IDAS's message.
+    """
+    t = np.asarray(t, dtype=float)
+    if t.ndim != 1 or len(t) < 2 or np.any(np.diff(t) <= 0):
+        raise ValueError("t must be an increasing 1-D grid of at least two output times [s]")
+    if u_mode not in ("hold", "linear"):
+        raise ValueError(f"u_mode must be 'hold' or 'linear', got {u_mode!r}")
+    sw = sorted(switches, key=lambda s: s.t)
+    for s in sw:
+        if not t[0] < s.t < t[-1]:
+            raise ValueError(f"switch time {s.t} s lies outside the run ({t[0]} s, {t[-1]} s)")
+    if sw:
+        t = np.union1d(t, [s.t for s in sw])
+    U = _input_matrix(dae, t, u)
+
+    xv = dae.vector("x", x0) if x0 is None or isinstance(x0, Mapping) else np.asarray(x0, float)
+    pv = dae.vector("p", p) if p is None or isinstance(p, Mapping) else np.asarray(p, float).copy()
+    if xv.shape != (dae.size("x"),) or pv.shape != (dae.size("p"),):
+        raise ValueError(f"x0 must have {dae.size('x')} and p {dae.size('p')} entries")
+
+    d = dae.integrator_dict()
+    nu = dae.size("u")
+    if u_mode == "linear":
+        ua = ca.MX.sym("u_aug", 2 * nu + 1)
+        u_of_t = ua[:nu] + (d["t"] - ua[2 * nu]) * ua[nu:2 * nu]
+        ode, alg, _ = dae.f(d["x"], d["z"], d["p"], u_of_t, d["t"])
+        d = {**d, "u": ua, "ode": ode, "alg": alg}
+    opts = {"abstol": 1.0, "reltol": rtol, "abstolv": list(dae.abstol(atol)) or [1.0],
+            "calc_ic": True, "max_num_steps": 100000, "print_stats": False}
+    opts.pop("abstol")
+    opts.update(options or {})
+
+    bounds = [t[0]] + [s.t for s in sw] + [t[-1]]
+    X = [xv]
+    Z = [consistent_z(dae, xv, pv, U[0], t[0], z0)]
+    stats: dict = {}
+    p_start = pv.copy()
+    wall = 0.0
+    for k in range(len(bounds) - 1):
+        i0 = int(np.searchsorted(t, bounds[k]))
+        i1 = int(np.searchsorted(t, bounds[k + 1]))
+        grid = t[i0:i1 + 1]
+        if k > 0:
+            for name, val in sw[k - 1].values.items():
+                pv[dae.index("p", name)] = val
+            Z[-1] = consistent_z(dae, X[-1], pv, U[i0], grid[0], Z[-1])
+        Uk = U[i0:i1]
+        if u_mode == "linear":
+            slope = (U[i0 + 1:i1 + 1] - Uk) / np.diff(grid)[:, None]
+            Uk = np.hstack([Uk, slope, grid[:-1, None]])
+        F = ca.integrator(f"{dae.name}_idas", "idas", d, float(grid[0]), list(grid[1:]), opts)
+        tic = _time.perf_counter()
+        try:
+            res = F(x0=X[-1], z0=Z[-1], p=pv, u=Uk.T if Uk.size else ca.DM(0, len(grid) - 1))
+        except RuntimeError as err:
+            msg = str(err)
+            reached = _time_reached(msg)
+            where = f"t = {reached:g} s" if reached is not None else f"within ({grid[0]:g}, {grid[-1]:g}) s"
+            raise SolverError(f"IDAS failed on model {dae.name!r} at {where}: "
+                              f"{msg.strip().splitlines()[-1]}") from None
+        wall += _time.perf_counter() - tic
+        for key, v in F.stats().items():
+            if isinstance(v, (int, float)) and not isinstance(v, bool):
+                stats[key] = stats.get(key, 0) + v
+        xf = np.asarray(res["xf"]).T
+        zf = np.asarray(res["zf"]).T if dae.size("z") else np.zeros((len(grid) - 1, 0))
+        X.extend(list(xf))
+        Z.extend(list(zf))
+
+    X = np.asarray(X)
+    Z = np.asarray(Z).reshape(len(t), -1)
+    # outputs use the parameters in force at each time
+    P = np.tile(p_start, (len(t), 1))
+    pk = p_start.copy()
+    for s in sw:
+        for name, val in s.values.items():
+            pk[dae.index("p", name)] = val
+        P[t >= s.t] = pk
+    fmap = dae.f.map(len(t))
+    _, _, out = fmap(X.T, Z.T, P.T, U.T if nu else ca.DM(0, len(t)), t[None, :])
+    out = np.asarray(out).T if dae.size("out") else np.zeros((len(t), 0))
+    return SimResult(t=t, x=X, z=Z, out=out, p=p_start, dae=dae, stats=stats, wall_s=wall)
