@@ -9,9 +9,9 @@ from .errors import SymmoorError
 
 
 def _run(args: argparse.Namespace) -> int:
-    from . import plots
+    from .plots.material import material_figures
 
-    paths = plots.material_figures(args.out)
+    paths = material_figures(args.out)
     print(f"material study (OMAE2010-20040 Figs 2-11): {len(paths)} figures written to {args.out}")
     for p in paths:
         print(f"  {p}")
