@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 import time as _time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import casadi as ca
@@ -121,10 +121,40 @@ def _input_matrix(dae: Dae, t: np.ndarray, u) -> np.ndarray:
     return U
 
 
+_CACHE: dict = {}
+
+
+def _chunk_integrator(dae: Dae, rel_grid: np.ndarray, u_mode: str, opts: Mapping) -> ca.Function:
+    """IDAS over the relative grid ``rel_grid`` (starting at 0); the start time is the last
+    parameter, so that one integrator serves every chunk of the same shape. Cached."""
+    key = (id(dae), u_mode, tuple(np.round(rel_grid, 12)), repr(sorted(opts.items())))
+    hit = _CACHE.get(key)
+    if hit is not None and hit[0] is dae:
+        return hit[1]
+    s = dae.symbols()
+    t_loc = ca.MX.sym("t_local")
+    t0 = ca.MX.sym("t_start")
+    nu = dae.size("u")
+    u_in = s["u"]
+    u_of_t = s["u"]
+    if u_mode == "linear":
+        u_in = ca.MX.sym("u_aug", 2 * nu + 1)
+        u_of_t = u_in[:nu] + (t0 + t_loc - u_in[2 * nu]) * u_in[nu:2 * nu]
+    ode, alg, _ = dae.f(s["x"], s["z"], s["p"], u_of_t, t0 + t_loc)
+    d = {"x": s["x"], "z": s["z"], "p": ca.vertcat(s["p"], t0), "u": u_in, "t": t_loc,
+         "ode": ode, "alg": alg}
+    F = ca.integrator(f"{dae.name}_idas", "idas", d, 0.0, list(rel_grid[1:]), dict(opts))
+    if len(_CACHE) > 64:
+        _CACHE.clear()
+    _CACHE[key] = (dae, F)
+    return F
+
+
 def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = None,
              p: Mapping | np.ndarray | None = None, u=None, u_mode: str = "hold",
              switches: Sequence[Switch] = (), rtol: float = 1e-8, atol: float = 1e-8,
-             z0=None, options: Mapping | None = None) -> SimResult:
+             z0=None, options: Mapping | None = None, chunk_steps: int = 400,
+             progress: Callable[[float], None] | None = None) -> SimResult:
     """Integrate ``dae`` with IDAS from ``t[0]`` and return states and outputs at every ``t``.
 
     Parameters
@@ -150,6 +180,11 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
         Guess for the initial algebraic variables (re-solved for consistency).
     options
         Extra ``casadi.integrator`` options (e.g. JIT settings).
+    chunk_steps
+        Output intervals per integrator call. Each call restarts IDAS; on a uniform grid one
+        integrator (one build, one compile) serves every chunk of full length.
+    progress
+        Called with the time reached [s] after every chunk.
 
     Raises
     ------
@@ -174,16 +209,9 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
     if xv.shape != (dae.size("x"),) or pv.shape != (dae.size("p"),):
         raise ValueError(f"x0 must have {dae.size('x')} and p {dae.size('p')} entries")
 
-    d = dae.integrator_dict()
     nu = dae.size("u")
-    if u_mode == "linear":
-        ua = ca.MX.sym("u_aug", 2 * nu + 1)
-        u_of_t = ua[:nu] + (d["t"] - ua[2 * nu]) * ua[nu:2 * nu]
-        ode, alg, _ = dae.f(d["x"], d["z"], d["p"], u_of_t, d["t"])
-        d = {**d, "u": ua, "ode": ode, "alg": alg}
-    opts = {"abstol": 1.0, "reltol": rtol, "abstolv": list(dae.abstol(atol)) or [1.0],
+    opts = {"reltol": rtol, "abstolv": list(dae.abstol(atol)) or [1.0],
             "calc_ic": True, "max_num_steps": 100000, "print_stats": False}
-    opts.pop("abstol")
     opts.update(options or {})
 
     bounds = [t[0]] + [s.t for s in sw] + [t[-1]]
@@ -195,33 +223,37 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
     for k in range(len(bounds) - 1):
         i0 = int(np.searchsorted(t, bounds[k]))
         i1 = int(np.searchsorted(t, bounds[k + 1]))
-        grid = t[i0:i1 + 1]
         if k > 0:
             for name, val in sw[k - 1].values.items():
                 pv[dae.index("p", name)] = val
-            Z[-1] = consistent_z(dae, X[-1], pv, U[i0], grid[0], Z[-1])
-        Uk = U[i0:i1]
-        if u_mode == "linear":
-            slope = (U[i0 + 1:i1 + 1] - Uk) / np.diff(grid)[:, None]
-            Uk = np.hstack([Uk, slope, grid[:-1, None]])
-        F = ca.integrator(f"{dae.name}_idas", "idas", d, float(grid[0]), list(grid[1:]), opts)
-        tic = _time.perf_counter()
-        try:
-            res = F(x0=X[-1], z0=Z[-1], p=pv, u=Uk.T if Uk.size else ca.DM(0, len(grid) - 1))
-        except RuntimeError as err:
-            msg = str(err)
-            reached = _time_reached(msg)
-            where = f"t = {reached:g} s" if reached is not None else f"within ({grid[0]:g}, {grid[-1]:g}) s"
-            raise SolverError(f"IDAS failed on model {dae.name!r} at {where}: "
-                              f"{msg.strip().splitlines()[-1]}") from None
-        wall += _time.perf_counter() - tic
-        for key, v in F.stats().items():
-            if isinstance(v, (int, float)) and not isinstance(v, bool):
-                stats[key] = stats.get(key, 0) + v
-        xf = np.asarray(res["xf"]).T
-        zf = np.asarray(res["zf"]).T if dae.size("z") else np.zeros((len(grid) - 1, 0))
-        X.extend(list(xf))
-        Z.extend(list(zf))
+            Z[-1] = consistent_z(dae, X[-1], pv, U[i0], t[i0], Z[-1])
+        for j0 in range(i0, i1, chunk_steps):
+            j1 = min(j0 + chunk_steps, i1)
+            grid = t[j0:j1 + 1]
+            F = _chunk_integrator(dae, grid - grid[0], u_mode, opts)
+            Uk = U[j0:j1]
+            if u_mode == "linear":
+                slope = (U[j0 + 1:j1 + 1] - Uk) / np.diff(grid)[:, None]
+                Uk = np.hstack([Uk, slope, grid[:-1, None]])
+            tic = _time.perf_counter()
+            try:
+                res = F(x0=X[-1], z0=Z[-1], p=np.r_[pv, grid[0]],
+                        u=Uk.T if Uk.size else ca.DM(Uk.shape[1], len(grid) - 1))
+            except RuntimeError as err:
+                msg = str(err)
+                reached = _time_reached(msg)
+                where = (f"t = {reached + grid[0]:g} s" if reached is not None
+                         else f"within ({grid[0]:g}, {grid[-1]:g}) s")
+                raise SolverError(f"IDAS failed on model {dae.name!r} at {where} (last output "
+                                  f"reached t = {grid[0]:g} s): {msg.strip().splitlines()[-1]}") from None
+            wall += _time.perf_counter() - tic
+            for key, v in F.stats().items():
+                if isinstance(v, (int, float)) and not isinstance(v, bool):
+                    stats[key] = stats.get(key, 0) + v
+            X.extend(list(np.asarray(res["xf"]).T))
+            Z.extend(list(np.asarray(res["zf"]).T) if dae.size("z") else [np.zeros(0)] * (len(grid) - 1))
+            if progress is not None:
+                progress(float(grid[-1]))
 
     X = np.asarray(X)
     Z = np.asarray(Z).reshape(len(t), -1)
