@@ -10,7 +10,11 @@ the states carried over unchanged and the algebraic variables re-solved.
 
 from __future__ import annotations
 
+import contextlib
+import os
 import re
+import sys
+import tempfile
 import time as _time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -91,6 +95,34 @@ def consistent_z(dae: Dae, x, p, u, t: float = 0.0, z_guess=None) -> np.ndarray:
     except RuntimeError as err:
         raise SolverError(f"no consistent algebraic state for model {dae.name!r} at t = {t} s "
                           f"(algebraic variables {list(dae.names['z'])}): {err}") from None
+
+
+@contextlib.contextmanager
+def _c_stderr():
+    """Capture what C code (SUNDIALS) writes to file descriptor 2; replay it on exit.
+
+    IDAS reports the time it reached only there ("At t = ..., mxstep steps taken ...").
+    """
+    box: dict = {}
+    try:
+        fd = sys.stderr.fileno()
+    except (AttributeError, OSError, ValueError):
+        yield box
+        return
+    with tempfile.TemporaryFile(mode="w+b") as tmp:
+        sys.stderr.flush()
+        saved = os.dup(fd)
+        os.dup2(tmp.fileno(), fd)
+        try:
+            yield box
+        finally:
+            sys.stderr.flush()
+            os.dup2(saved, fd)
+            os.close(saved)
+            tmp.seek(0)
+            box["text"] = tmp.read().decode(errors="replace")
+            if box["text"]:
+                sys.stderr.write(box["text"][-4000:])
 
 
 def _time_reached(msg: str) -> float | None:
@@ -211,7 +243,8 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
 
     nu = dae.size("u")
     opts = {"reltol": rtol, "abstolv": list(dae.abstol(atol)) or [1.0],
-            "calc_ic": True, "max_num_steps": 100000, "print_stats": False}
+            "calc_ic": True, "max_num_steps": 100000, "print_stats": False,
+            "show_eval_warnings": False}
     opts.update(options or {})
 
     bounds = [t[0]] + [s.t for s in sw] + [t[-1]]
@@ -236,16 +269,20 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
                 slope = (U[j0 + 1:j1 + 1] - Uk) / np.diff(grid)[:, None]
                 Uk = np.hstack([Uk, slope, grid[:-1, None]])
             tic = _time.perf_counter()
-            try:
-                res = F(x0=X[-1], z0=Z[-1], p=np.r_[pv, grid[0]],
-                        u=Uk.T if Uk.size else ca.DM(Uk.shape[1], len(grid) - 1))
-            except RuntimeError as err:
-                msg = str(err)
-                reached = _time_reached(msg)
-                where = (f"t = {reached + grid[0]:g} s" if reached is not None
-                         else f"within ({grid[0]:g}, {grid[-1]:g}) s")
+            with _c_stderr() as captured:
+                try:
+                    res, err = F(x0=X[-1], z0=Z[-1], p=np.r_[pv, grid[0]],
+                                 u=Uk.T if Uk.size else ca.DM(Uk.shape[1], len(grid) - 1)), None
+                except RuntimeError as e:
+                    res, err = None, e
+            if err is not None:
+                idas_msg = captured.get("text", "").strip()
+                reached = _time_reached(idas_msg)
+                where = (f"t = {reached + grid[0]:.6g} s" if reached is not None
+                         else f"a time within ({grid[0]:g}, {grid[-1]:g}) s")
+                cause = str(err).strip().splitlines()[-1]
                 raise SolverError(f"IDAS failed on model {dae.name!r} at {where} (last output "
-                                  f"reached t = {grid[0]:g} s): {msg.strip().splitlines()[-1]}") from None
+                                  f"written t = {grid[0]:g} s): {cause} {idas_msg}".strip()) from None
             wall += _time.perf_counter() - tic
             for key, v in F.stats().items():
                 if isinstance(v, (int, float)) and not isinstance(v, bool):
