@@ -74,6 +74,7 @@ _TWO_PI_SQ = 4.0 * math.pi**2
 _IPOPT = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
           "ipopt.tol": 1e-12, "ipopt.constr_viol_tol": 1e-12, "ipopt.max_iter": 500}
 _AGREE_RTOL = 1e-6
+_TAU_BOX = (1e-6, 1e6)   # IPOPT's box on tau, relative to the constrained test periods
 
 
 # ----------------------------------------------------------------------------------------
@@ -339,11 +340,20 @@ def select_tau(data=None, E0A: float = DEFAULT_E0A, AE_inf: float = DEFAULT_AE_I
                             tuple(cons), tuple(conflicts), solver=solver or {}, **common)
 
     if tau_min > tau_max:
-        conflicts = [c for c in lows if c["bound"] > tau_max] + \
-                    [c for c in highs if c["bound"] < tau_min]
-        return fail(f"infeasible: criterion 1 needs tau >= {tau_min:.6g} s but criterion 2 "
-                    f"needs tau <= {tau_max:.6g} s ({len(conflicts)} conflicting points)",
-                    conflicts)
+        # points no tau can satisfy on their own are the whole story; else the crossing pairs
+        conflicts = [c for c in lows if c["bound"] == math.inf] + \
+                    [c for c in highs if c["bound"] == 0.0]
+        if not conflicts:
+            conflicts = [c for c in lows if c["bound"] > tau_max] + \
+                        [c for c in highs if c["bound"] < tau_min]
+        if tau_min == math.inf or tau_max == 0.0:
+            why = (f"{len(conflicts)} point(s) no SLS with AE_inf/E0A = {r:.4g} can meet "
+                   f"(criterion 1 needs K'/E0A >= EA/EA0 but K'/E0A < 1; criterion 2 needs "
+                   f"K'/E0A <= EA/EA0 but K'/E0A > AE_inf/E0A)")
+        else:
+            why = (f"criterion 1 needs tau >= {tau_min:.6g} s but criterion 2 needs "
+                   f"tau <= {tau_max:.6g} s ({len(conflicts)} conflicting points)")
+        return fail("infeasible: " + why, conflicts)
     if tau_min == 0.0:
         return fail(f"unbounded: no criterion-1 point (test period <= {b1:g} s with "
                     f"EA/EA0 above AE_inf/E0A = {r:.4g}) bounds tau from below, so criterion 3 "
@@ -354,8 +364,11 @@ def select_tau(data=None, E0A: float = DEFAULT_E0A, AE_inf: float = DEFAULT_AE_I
     g = ca.vertcat(*[stiffness(c["period"], ca.exp(s)) / c["ea_over_ea0"] - 1.0 for c in cons])
     lbg = [0.0 if c["criterion"] == 1 else -ca.inf for c in cons]
     ubg = [ca.inf if c["criterion"] == 1 else 0.0 for c in cons]
+    # loose bounds keep T/tau within [1e-6, 1e6] of the data's periods (no overflow in x^2)
+    periods = [c["period"] for c in cons]
+    lbx, ubx = math.log(min(periods) * _TAU_BOX[0]), math.log(max(periods) * _TAU_BOX[1])
     solver = ca.nlpsol("select_tau", "ipopt", {"x": s, "f": s, "g": g}, _IPOPT)
-    sol = solver(x0=math.log(TN), lbg=lbg, ubg=ubg)
+    sol = solver(x0=math.log(TN), lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
     st = solver.stats()
     info_s = {"return_status": st.get("return_status"), "iter_count": st.get("iter_count")}
     tau = math.exp(float(sol["x"]))
@@ -383,6 +396,8 @@ _W_START = DEFAULT_E0A / DEFAULT_AE_INF - 1.0
 _W_BOUNDS = (1e-8, 1e3)
 #: Relaxation times are bounded to [T_lo / 10, 10 T_hi] of the data's periods.
 _TAU_SPAN = 10.0
+#: Number of log-spaced starting relaxation times of the one-arm (SLS) fits.
+_N_SLS_STARTS = 9
 _FIT_IPOPT = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
               "ipopt.tol": 1e-14, "ipopt.max_iter": 3000}
 
@@ -437,9 +452,10 @@ def _fit(tests: RopeTests, n_arms: int, E0A: float, label: str,
          w_fixed: float | None = None, starts: Sequence[tuple] = ()) -> FitResult:
     """Least squares of ``K'(T)/K'(T_ref) - EA/EA0`` over log tau_k (and log EA_k/AE_inf).
 
-    ``starts`` are extra deterministic starting points ``(tau_k, w_k)``; the default start
-    (tau_k log-spaced over the data's periods, equal shares of ``_W_START``) is always tried
-    first and the run with the smallest objective is kept.
+    ``starts`` are extra deterministic starting points ``(tau_k, w_k)``. The default starts
+    are always tried first: for one arm, tau at ``_N_SLS_STARTS`` log-spaced values over the
+    data's periods; for N arms, tau_k log-spaced over the data's periods. The weights start
+    as equal shares of ``_W_START``. The converged run with the smallest objective is kept.
     """
     info = tests.informative()
     if len(info) == 0:
@@ -465,8 +481,12 @@ def _fit(tests: RopeTests, n_arms: int, E0A: float, label: str,
     else:
         lbx_w = [math.log(_W_BOUNDS[0])] * n_arms
         ubx_w = [math.log(_W_BOUNDS[1])] * n_arms
-    tau0 = np.geomspace(lo, hi, n_arms) if n_arms > 1 else np.array([math.sqrt(lo * hi)])
-    all_starts = [(tau0, np.full(n_arms, _W_START / n_arms))] + list(starts)
+    w0 = np.full(n_arms, _W_START / n_arms)
+    if n_arms == 1:   # a 1-arm fit can have several local minima (Table 1 has two): scan tau
+        all_starts = [(np.array([t]), w0) for t in np.geomspace(lo, hi, _N_SLS_STARTS)]
+    else:
+        all_starts = [(np.geomspace(lo, hi, n_arms), w0)]
+    all_starts += list(starts)
     solver = ca.nlpsol("fit", "ipopt", {"x": x, "f": f}, _FIT_IPOPT)
     best = None
     for tau_s, w_s in all_starts:
