@@ -339,3 +339,16 @@ def test_fig11_extended_arrays(tmp_path):
                                k_norm(T, f.model.tau, 13 / 30) / k_norm(3.0, f.model.tau, 13 / 30),
                                rtol=1e-12)
     np.testing.assert_allclose(out["predicted"]["Wiechert 2"][1], fits["Wiechert 2"].predicted)
+
+
+# ----------------------------------------------------------------------------------- study
+def test_tau_design_study_quick(tmp_path, capsys):
+    import runpy
+    from pathlib import Path
+    path = Path(__file__).parents[1] / "studies" / "tau_design.py"
+    res = runpy.run_path(str(path))["main"](quick=True, outdir=tmp_path)
+    assert all(p.is_file() for p in res["paths"])
+    out = capsys.readouterr().out
+    assert f"tau* = {tau_bound(100, 0.97, 13 / 30):.6g} s" in out        # 67.315 s
+    assert f"tau* = {tau_bound(200, 0.96, 13 / 30):.6g} s" in out        # 115.502 s
+    assert "Wiechert 2" in out
