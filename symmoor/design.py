@@ -238,12 +238,12 @@ def _positive(name: str, v) -> float:
     return x
 
 
-def _numeric_bound(stiffness, period: float, d: float, increasing_lo=1e-6, hi=1e9) -> float:
+def _numeric_bound(stiffness, period: float, d: float, lo: float = 1e-6, hi: float = 1e9) -> float:
     """Root in tau of ``stiffness(period, tau) = d`` for a monotone-increasing model."""
     s = ca.MX.sym("log_tau")
     f = ca.Function("k", [s], [stiffness(period, ca.exp(s))])
     g = lambda lt: float(f(lt)) - d
-    a, b = math.log(increasing_lo), math.log(hi)
+    a, b = math.log(lo), math.log(hi)
     ga, gb = g(a), g(b)
     if ga >= 0:
         return 0.0
