@@ -238,6 +238,14 @@ def _positive(name: str, v) -> float:
     return x
 
 
+def _stiffnesses(E0A, AE_inf) -> tuple[float, float]:
+    """Validated ``(E0A, AE_inf)`` with ``E0A > AE_inf > 0``."""
+    E0A, AE_inf = _positive("E0A", E0A), _positive("AE_inf", AE_inf)
+    if not E0A > AE_inf:
+        raise CaseError(f"E0A must exceed AE_inf, got E0A={E0A:g} <= AE_inf={AE_inf:g}")
+    return E0A, AE_inf
+
+
 def _numeric_bound(stiffness, period: float, d: float, lo: float = 1e-6, hi: float = 1e9) -> float:
     """Root in tau of ``stiffness(period, tau) = d`` for a monotone-increasing model."""
     s = ca.MX.sym("log_tau")
@@ -298,10 +306,7 @@ def select_tau(data=None, E0A: float = DEFAULT_E0A, AE_inf: float = DEFAULT_AE_I
     OMAE2010-20040 section 3 (criteria 1-3), Eqs 12 and 15.
     """
     tests = _as_data(data)
-    E0A = _positive("E0A", E0A)
-    AE_inf = _positive("AE_inf", AE_inf)
-    if not E0A > AE_inf:
-        raise CaseError(f"E0A must exceed AE_inf, got E0A={E0A:g} <= AE_inf={AE_inf:g}")
+    E0A, AE_inf = _stiffnesses(E0A, AE_inf)
     TN = _positive("natural_period", natural_period)
     b1 = TN if band1 is None else _positive("band1", band1)
     b2 = 10.0 * TN if band2 is None else _positive("band2", band2)
@@ -565,9 +570,7 @@ def fit_sls(data=None, *, E0A: float = DEFAULT_E0A, AE_inf: float = DEFAULT_AE_I
     E0A = _positive("E0A", E0A)
     if free_stiffness:
         return _fit(tests, 1, E0A, "SLS (tau, E0A/AE_inf)")
-    AE_inf = _positive("AE_inf", AE_inf)
-    if not E0A > AE_inf:
-        raise CaseError(f"E0A must exceed AE_inf, got E0A={E0A:g} <= AE_inf={AE_inf:g}")
+    E0A, AE_inf = _stiffnesses(E0A, AE_inf)
     return _fit(tests, 1, E0A, "SLS (tau)", w_fixed=E0A / AE_inf - 1.0)
 
 

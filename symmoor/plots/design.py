@@ -31,6 +31,21 @@ def _axes_data(ax, sets):
                 mfc="none", mew=1.3, ms=7, label=name)
 
 
+def _finish(fig, ax, outdir, name: str) -> Path:
+    """Grid, legend, write ``outdir/name`` as PNG, close; returns the path."""
+    import matplotlib.pyplot as plt
+
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7, loc="lower left")
+    out = Path(outdir)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / name
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
 def fig11(outdir, taus: Sequence[float] = (60.0, 120.0, 240.0), *, E0A: float = 30.0,
           AE_inf: float = 13.0, data: RopeTests | str | Path | None = None,
           period_range: tuple[float, float] = (1.0, 1e4), n: int = 400) -> dict:
@@ -72,14 +87,7 @@ def fig11(outdir, taus: Sequence[float] = (60.0, 120.0, 240.0), *, E0A: float = 
     ax.set(xscale="log", xlim=period_range, ylim=(0.4, 1.1), xlabel="loading period T [s]",
            ylabel="K'/E0A (SLS), EA/EA0 (tests) [-]",
            title=f"OMAE2010-20040 Fig 11: E0A = {E0A:g} MBL, AE_inf = {AE_inf:g} MBL")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, loc="lower left")
-    out = Path(outdir)
-    out.mkdir(parents=True, exist_ok=True)
-    path = out / "fig11_stiffness_vs_period.png"
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    path = _finish(fig, ax, outdir, "fig11_stiffness_vs_period.png")
     return {"path": path, "period": T, "curves": curves, "data": sets}
 
 
@@ -131,13 +139,6 @@ def fig11_extended(outdir, fits: Mapping, *, data: RopeTests | str | Path | None
     ax.set(xscale="log", xlim=(T[0], T[-1]), ylim=(0.4, 1.1), xlabel="loading period T [s]",
            ylabel=f"K'(T)/K'({T0:g} s) (fits), EA/EA0 (tests) [-]",
            title="Least-squares SLS and Wiechert fits to OMAE2010-20040 Table 1")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, loc="lower left")
-    out = Path(outdir)
-    out.mkdir(parents=True, exist_ok=True)
-    path = out / "fig11_extended_fits.png"
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    path = _finish(fig, ax, outdir, "fig11_extended_fits.png")
     return {"path": path, "period": T, "T0": T0, "curves": curves, "predicted": predicted,
             "data": sets}
