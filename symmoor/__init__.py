@@ -10,10 +10,13 @@ from .dae import Block, Dae, assemble
 from .errors import CaseError, ModelError, SolverError, SymmoorError
 from .material import SLS, Wiechert
 from .simulate import SimResult, Switch, simulate
+from .ropedata import RopeTests, load_rope_tests
+from .design import FitResult, TauSelection, fit_all, fit_sls, fit_wiechert, select_tau
 
 __version__ = "0.1.0"
 
 __all__ = [
     "Block", "Dae", "assemble", "SLS", "Wiechert", "simulate", "SimResult", "Switch",
-    "CaseError", "ModelError", "SolverError", "SymmoorError", "__version__",
+    "select_tau", "TauSelection", "fit_sls", "fit_wiechert", "fit_all", "FitResult",
+    "load_rope_tests", "RopeTests", "CaseError", "ModelError", "SolverError", "SymmoorError", "__version__",
 ]

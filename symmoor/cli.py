@@ -25,6 +25,9 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run the main job on the embedded paper case")
     run.add_argument("--out", default="results", help="output folder (default: results)")
     run.set_defaults(func=_run)
+    from .design import add_tau_command
+
+    add_tau_command(sub)
     return ap
 
 
