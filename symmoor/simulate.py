@@ -10,6 +10,9 @@ the states carried over unchanged and the algebraic variables re-solved.
 
 from __future__ import annotations
 
+import contextlib
+import io
+import logging
 import re
 import time as _time
 from collections.abc import Mapping, Sequence
@@ -22,6 +25,8 @@ from .dae import Dae
 from .errors import SolverError
 
 __all__ = ["SimResult", "simulate", "consistent_z", "Switch"]
+
+_log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -94,11 +99,16 @@ def consistent_z(dae: Dae, x, p, u, t: float = 0.0, z_guess=None) -> np.ndarray:
 
 
 def _time_reached(msg: str) -> float | None:
-    m = re.findall(r"t\s*=\s*([-+0-9.eE]+)", msg)
-    try:
-        return float(m[-1]) if m else None
-    except ValueError:
-        return None
+    """Last time IDAS reports in its diagnostics (``"At t = 0.999984, ..."``), or ``None``."""
+    m = re.findall(r"\bt\s*=\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)", msg)
+    return float(m[-1]) if m else None
+
+
+def _diagnostic(text: str) -> str:
+    """The last IDAS diagnostic line of captured solver output (CasADi warnings skipped)."""
+    lines = [ln.strip() for ln in text.splitlines()
+             if ln.strip() and not ln.lstrip().startswith("CasADi -")]
+    return lines[-1] if lines else ""
 
 
 def _input_matrix(dae: Dae, t: np.ndarray, u) -> np.ndarray:
@@ -206,14 +216,22 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
             Uk = np.hstack([Uk, slope, grid[:-1, None]])
         F = ca.integrator(f"{dae.name}_idas", "idas", d, float(grid[0]), list(grid[1:]), opts)
         tic = _time.perf_counter()
+        # SUNDIALS reports where it stopped ("At t = ..., mxstep steps taken ...") only on the
+        # solver's error stream, not in the exception: capture that stream for the message.
+        captured = io.StringIO()
         try:
-            res = F(x0=X[-1], z0=Z[-1], p=pv, u=Uk.T if Uk.size else ca.DM(0, len(grid) - 1))
+            with contextlib.redirect_stderr(captured):
+                res = F(x0=X[-1], z0=Z[-1], p=pv, u=Uk.T if Uk.size else ca.DM(0, len(grid) - 1))
         except RuntimeError as err:
-            msg = str(err)
-            reached = _time_reached(msg)
-            where = f"t = {reached:g} s" if reached is not None else f"within ({grid[0]:g}, {grid[-1]:g}) s"
-            raise SolverError(f"IDAS failed on model {dae.name!r} at {where}: "
-                              f"{msg.strip().splitlines()[-1]}") from None
+            diag = _diagnostic(captured.getvalue())
+            reached = _time_reached(diag)
+            where = (f"at t = {reached:.6g} s" if reached is not None else
+                     f"between t = {grid[0]:g} s and t = {grid[-1]:g} s (time reached not reported)")
+            flag = str(err).strip().splitlines()[-1]
+            raise SolverError(f"IDAS failed on model {dae.name!r} {where} of a run to "
+                              f"t = {t[-1]:g} s: {flag}" + (f" [{diag}]" if diag else "")) from None
+        if captured.getvalue().strip():
+            _log.warning("IDAS on model %r: %s", dae.name, captured.getvalue().strip()[-2000:])
         wall += _time.perf_counter() - tic
         for key, v in F.stats().items():
             if isinstance(v, (int, float)) and not isinstance(v, bool):
