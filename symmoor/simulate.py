@@ -131,6 +131,15 @@ def _input_matrix(dae: Dae, t: np.ndarray, u) -> np.ndarray:
     return U
 
 
+def _regrid(U: np.ndarray, t_user: np.ndarray, t: np.ndarray, u_mode: str) -> np.ndarray:
+    """Inputs given on ``t_user`` carried to the finer grid ``t`` (switch times added)."""
+    if U.shape[1] == 0:
+        return np.zeros((len(t), 0))
+    if u_mode == "hold":
+        return U[np.searchsorted(t_user, t, side="right") - 1]
+    return np.column_stack([np.interp(t, t_user, U[:, j]) for j in range(U.shape[1])])
+
+
 def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = None,
              p: Mapping | np.ndarray | None = None, u=None, u_mode: str = "hold",
              switches: Sequence[Switch] = (), rtol: float = 1e-8, atol: float = 1e-8,
@@ -147,10 +156,12 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
         Initial states and parameters: a mapping of qualified names (others take the
         model's defaults) or a full vector.
     u
-        Inputs at the output times: ``None`` (defaults), a mapping name -> scalar or
+        Inputs at the output times ``t``: ``None`` (defaults), a mapping name -> scalar or
         ``(n_t,)`` series, or an ``(n_t, nu)`` array.
     u_mode
         ``"hold"``: ``u[k]`` holds on ``[t_k, t_k+1)``; ``"linear"``: interpolated linearly.
+        With algebraic variables, a held input that jumps at ``t_k`` restarts IDAS there
+        from re-solved consistent algebraic values (a tension step on a rope).
     switches
         Parameter changes at given times, applied in order; each time must lie strictly
         inside the run and is added to the output grid if absent.
@@ -175,9 +186,10 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
     for s in sw:
         if not t[0] < s.t < t[-1]:
             raise ValueError(f"switch time {s.t} s lies outside the run ({t[0]} s, {t[-1]} s)")
-    if sw:
-        t = np.union1d(t, [s.t for s in sw])
     U = _input_matrix(dae, t, u)
+    if sw:
+        t_user, t = t, np.union1d(t, [s.t for s in sw])
+        U = _regrid(U, t_user, t, u_mode)
 
     xv = dae.vector("x", x0) if x0 is None or isinstance(x0, Mapping) else np.asarray(x0, float)
     pv = dae.vector("p", p) if p is None or isinstance(p, Mapping) else np.asarray(p, float).copy()
@@ -196,7 +208,14 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
     opts.pop("abstol")
     opts.update(options or {})
 
-    bounds = [t[0]] + [s.t for s in sw] + [t[-1]]
+    # Restart points: parameter switches, and (hold mode with algebraic variables) the times
+    # where a held input jumps, since the algebraic variables then jump with it and IDAS
+    # must restart from re-solved consistent values.
+    nz = dae.size("z")
+    by_time = {s.t: s for s in sw}
+    jumps = t[1:-1][np.any(U[1:-1] != U[:-2], axis=1)] if (nz and nu and u_mode == "hold") \
+        else np.zeros(0)
+    bounds = [float(b) for b in np.union1d(np.r_[t[0], [s.t for s in sw], jumps], [t[-1]])]
     X = [xv]
     Z = [consistent_z(dae, xv, pv, U[0], t[0], z0)]
     stats: dict = {}
@@ -207,8 +226,9 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
         i1 = int(np.searchsorted(t, bounds[k + 1]))
         grid = t[i0:i1 + 1]
         if k > 0:
-            for name, val in sw[k - 1].values.items():
-                pv[dae.index("p", name)] = val
+            if bounds[k] in by_time:
+                for name, val in by_time[bounds[k]].values.items():
+                    pv[dae.index("p", name)] = val
             Z[-1] = consistent_z(dae, X[-1], pv, U[i0], grid[0], Z[-1])
         Uk = U[i0:i1]
         if u_mode == "linear":
@@ -243,6 +263,9 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
 
     X = np.asarray(X)
     Z = np.asarray(Z).reshape(len(t), -1)
+    if nz and nu and u_mode == "hold" and np.any(U[-1] != U[-2]):
+        # the last sample's input only enters the outputs: make z consistent with it too
+        Z[-1] = consistent_z(dae, X[-1], pv, U[-1], t[-1], Z[-1])
     # outputs use the parameters in force at each time
     P = np.tile(p_start, (len(t), 1))
     pk = p_start.copy()
