@@ -342,3 +342,33 @@ def test_idas_failure_reports_the_time_reached():
     m = re.search(r"failed on model 'blowup' at t = ([0-9.eE+-]+) s of a run to t = 2 s", msg)
     assert m, msg
     assert abs(float(m.group(1)) - 1.0) < 1e-3                     # where the solution blows up
+
+
+def _input_algebraic_block():
+    """dx/dt = -k z, 0 = z - u: z follows the input, jumping where a held input jumps."""
+    x, z, u, k = sym("j", "x"), sym("j", "z"), sym("j", "u"), sym("j", "k")
+    return Block("j", x={"x": x}, z={"z": z}, u={"u": u}, p={"k": k}, ode={"x": -k * z},
+                 alg={"r": z - u}, values={"x": 1.0, "z": 0.0, "u": 0.0, "k": 1.0})
+
+
+def test_held_input_jump_moves_the_algebraic_variable():
+    dae = assemble([_input_algebraic_block()])
+    t = np.array([0.0, 0.5, 1.0, 1.5, 2.0, 3.0])
+    u = np.array([2.0, 2.0, -1.0, -1.0, 0.5, 4.0])
+    r = simulate(dae, t, u={"j.u": u}, rtol=RTOL, atol=ATOL)
+    np.testing.assert_allclose(r["j.z"], u, rtol=0, atol=1e-9)        # z = u at every sample
+    ref = 1.0 - np.r_[0.0, np.cumsum(u[:-1] * np.diff(t))]            # x = x0 - int u dt
+    assert tol_units(r["j.x"], ref, RTOL, ATOL) <= 5
+
+
+def test_switch_between_user_grid_points_keeps_the_input_series():
+    # input series on the user's grid; the switch time is inserted and takes the held value
+    dae = assemble([_input_algebraic_block()])
+    t = np.array([0.0, 1.0, 2.0, 3.0])
+    u = np.array([1.0, 2.0, 3.0, 0.0])
+    r = simulate(dae, t, u={"j.u": u}, switches=[Switch(1.5, {"j.k": 3.0})], rtol=RTOL, atol=ATOL)
+    np.testing.assert_array_equal(r.t, [0.0, 1.0, 1.5, 2.0, 3.0])
+    np.testing.assert_allclose(r["j.z"], [1.0, 2.0, 2.0, 3.0, 0.0], atol=1e-9)
+    # k = 1 until 1.5, then 3: x = 1 - 1 - 2*0.5 - 3*(2*0.5) - 3*(3*1)
+    ref = np.array([1.0, 0.0, -1.0, -4.0, -13.0])
+    assert tol_units(r["j.x"], ref, RTOL, ATOL) <= 5
