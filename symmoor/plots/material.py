@@ -1,0 +1,219 @@
+"""The paper's material figures (OMAE2010-20040 Figs 2-7, 9(a), 9(b), 10) from the public API.
+
+Every figure uses ``E_inf = E0/2`` and ``tau = 1`` (so times and periods read as ``t/tau`` and
+``T/tau``) with ``E0 = 1`` and ``sigma0 = 1`` (so stresses read as ``sigma/sigma0`` and strains
+as ``strain/(sigma0/E0)``), as the paper does (digest sections 2.1-2.6 and 6). Figures 3-7 are
+IDAS runs of the SLS block through :func:`symmoor.simulate`; the others are closed forms.
+Axis ranges are the paper's (digest section 6). Figure 11 (Table 1 data) lives elsewhere.
+
+:func:`material_figures` writes one PNG per figure and returns, per figure, the plotted
+arrays (:class:`FigureData`), so that tests can check the plotted values against closed
+forms computed independently.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .. import SLS, assemble, simulate       # the public API only
+
+__all__ = ["FigureData", "Curve", "material_figures", "PULSE_END", "PULSE_RUN"]
+
+_log = logging.getLogger(__name__)
+
+PULSE_END = 150.0      # [tau] end of the rectangular stress pulse of Figs 5-7 (digest 2.3, [A])
+PULSE_RUN = 300.0      # [tau] length of the stepped-history run (Fig 5 axis)
+RTOL, ATOL = 1e-8, 1e-8
+
+
+@dataclass(frozen=True)
+class Curve:
+    """One plotted line: abscissa ``x``, ordinate ``y`` (both as plotted, dimensionless)."""
+
+    label: str
+    x: np.ndarray
+    y: np.ndarray
+
+
+@dataclass(frozen=True)
+class FigureData:
+    """A written figure and exactly what it plots.
+
+    Attributes
+    ----------
+    name
+        Figure key, e.g. ``"fig09a"``.
+    path
+        The PNG file written.
+    title, xlabel, ylabel
+        Texts on the figure.
+    xlim, ylim
+        Axis ranges (the paper's).
+    curves
+        The plotted lines, in drawing order.
+    """
+
+    name: str
+    path: Path
+    title: str
+    xlabel: str
+    ylabel: str
+    xlim: tuple[float, float]
+    ylim: tuple[float, float]
+    curves: tuple[Curve, ...] = field(default_factory=tuple)
+
+    def curve(self, label: str) -> Curve:
+        """The curve with this label."""
+        for c in self.curves:
+            if c.label == label:
+                return c
+        raise KeyError(f"figure {self.name!r} has no curve {label!r}; "
+                       f"has {[c.label for c in self.curves]}")
+
+
+def _rope() -> SLS:
+    """The figures' rope: E0 = 1, E_inf = E0/2, tau = 1 (digest section 2)."""
+    return SLS(E0A=1.0, AE_inf=0.5, tau=1.0)
+
+
+def _step_grid(t_end: float, n: int) -> np.ndarray:
+    """Output times on [0, t_end], dense near 0 where the responses change fastest."""
+    return np.union1d(np.linspace(0.0, t_end, n), t_end * np.logspace(-4, 0, n // 2))
+
+
+def _relaxation_run(rope: SLS, n: int):
+    """Unit strain step from a relaxed start (Eq 6): strain and stress histories by IDAS."""
+    dae = assemble([rope.block("rope", drive="strain")], name="relaxation")
+    t = _step_grid(10.0 * rope.tau, n)
+    r = simulate(dae, t, u={"rope.strain": 1.0}, rtol=RTOL, atol=ATOL)
+    return t, r["rope.strain"], r["rope.tension"]
+
+
+def _creep_run(rope: SLS, n: int):
+    """Unit stress step (Eq 8): stress and strain histories by IDAS (tension-driven DAE)."""
+    dae = assemble([rope.block("rope", drive="tension")], name="creep")
+    t = _step_grid(10.0 * rope.tau, n)
+    r = simulate(dae, t, u={"rope.tension": 1.0}, rtol=RTOL, atol=ATOL)
+    return t, r["rope.tension"], r["rope.eps"]
+
+
+def _pulse_run(rope: SLS, n: int):
+    """Rectangular stress pulse sigma0 = 1 on [0, PULSE_END tau) (digest 2.3), run to PULSE_RUN.
+
+    Returns times, stress and strain with both one-sided limits at the two jumps (the sample
+    before each jump is repeated with the pre-jump values), so the plotted strain-stress path
+    shows the instantaneous legs of slope E0.
+    """
+    t1, t_end = PULSE_END * rope.tau, PULSE_RUN * rope.tau
+    on = t1 * np.logspace(-4, 0, n // 2)[:-1]
+    off = t1 + (t_end - t1) * np.logspace(-4, 0, n // 2)
+    t = np.r_[0.0, on, np.linspace(0.0, t1, n)[1:-1], t1, off, np.linspace(t1, t_end, n)[1:-1]]
+    t = np.unique(t)
+    dae = assemble([rope.block("rope", drive="tension")], name="pulse")
+    r = simulate(dae, t, u={"rope.tension": np.where(t < t1, 1.0, 0.0)}, rtol=RTOL, atol=ATOL)
+    stress, strain = r["rope.tension"], r["rope.eps"]
+    i = int(np.searchsorted(t, t1))
+    # before t = 0: unloaded (0, 0); at t1 the output is already unloaded (held input 0 from
+    # t1 on), the loaded limit from the left has the instantaneous strain E0 more
+    tt = np.r_[0.0, t[:i], t1, t[i:]]
+    ss = np.r_[0.0, stress[:i], 1.0, stress[i:]]
+    ee = np.r_[0.0, strain[:i], strain[i] + 1.0 / rope.E0A, strain[i:]]
+    return tt, ss, ee
+
+
+def _draw(fig_data: FigureData, dpi: int) -> None:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(6.0, 4.2))
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot(1, 1, 1)
+    styles = ["-", "--", "-.", ":"]
+    for k, c in enumerate(fig_data.curves):
+        ax.plot(c.x, c.y, styles[k % len(styles)], lw=1.6, label=c.label)
+    ax.set_xlim(*fig_data.xlim)
+    ax.set_ylim(*fig_data.ylim)
+    ax.set_xlabel(fig_data.xlabel)
+    ax.set_ylabel(fig_data.ylabel)
+    ax.set_title(fig_data.title, fontsize=10)
+    ax.grid(True, alpha=0.3)
+    if len(fig_data.curves) > 1:
+        ax.legend(loc="best", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(fig_data.path, dpi=dpi)
+
+
+def material_figures(outdir, *, quick: bool = False, dpi: int = 120) -> dict[str, FigureData]:
+    """Write the paper's material figures as PNG files and return what each one plots.
+
+    Parameters
+    ----------
+    outdir
+        Folder for the PNG files (created if missing).
+    quick
+        Fewer plotted points (for tests); the curves are the same functions.
+    dpi
+        Resolution of the PNG files [dots per inch].
+
+    Returns
+    -------
+    dict[str, FigureData]
+        Keys ``"fig02"``, ``"fig03"``, ``"fig04"``, ``"fig05"``, ``"fig06"``, ``"fig07"``,
+        ``"fig09a"``, ``"fig09b"``, ``"fig10"``; each value holds the file path, labels, axis
+        ranges and the plotted arrays. All with E_inf = E0/2, tau = 1, E0 = 1, sigma0 = 1.
+
+    References
+    ----------
+    OMAE2010-20040, Figs 2-7, 9, 10 and Eqs 2, 6-9, 12, 15 (digest sections 2.1-2.6, 6).
+    """
+    out = Path(outdir)
+    out.mkdir(parents=True, exist_ok=True)
+    n = 120 if quick else 600
+    rope = _rope()
+    figs: list[FigureData] = []
+
+    def add(name, title, xlabel, ylabel, xlim, ylim, *curves):
+        figs.append(FigureData(name, out / f"{name}_material.png", title, xlabel, ylabel,
+                               xlim, ylim, tuple(curves)))
+
+    t = np.linspace(0.0, 10.0, n)
+    add("fig02", "Fig 2: relaxation modulus (Eq 2), E_inf = E0/2", "t/tau", "E/E0",
+        (0.0, 10.0), (0.0, 1.5), Curve("E/E0", t, rope.relaxation_modulus(t) / rope.E0A))
+
+    t, strain, stress = _relaxation_run(rope, n)
+    add("fig03", "Fig 3: relaxation under a unit strain step (Eqs 6-7, IDAS)", "t/tau",
+        "strain/strain0, stress/(E0 strain0)", (0.0, 10.0), (0.0, 1.5),
+        Curve("strain", t, strain), Curve("stress", t, stress / rope.E0A))
+
+    t, stress, strain = _creep_run(rope, n)
+    add("fig04", "Fig 4: creep under a stress step (Eqs 8-9, IDAS)", "t/tau",
+        "strain/(sigma0/E0), stress/sigma0", (0.0, 10.0), (0.0, 2.5),
+        Curve("strain", t, strain * rope.E0A), Curve("stress", t, stress))
+
+    t, stress, strain = _pulse_run(rope, n)
+    add("fig05", "Fig 5: stepped stress history (rectangular pulse)", "t/tau", "stress/sigma0",
+        (0.0, PULSE_RUN), (0.0, 1.2), Curve("stress", t, stress))
+    add("fig06", "Fig 6: strain history (IDAS, creep form)", "t/tau", "strain/(sigma0/E0)",
+        (0.0, PULSE_RUN), (0.0, 2.5), Curve("strain", t, strain * rope.E0A))
+    add("fig07", "Fig 7: strain-stress hysteresis", "stress/sigma0", "strain/(sigma0/E0)",
+        (0.0, 1.5), (0.0, 2.5), Curve("loop", stress, strain * rope.E0A))
+
+    x = np.linspace(0.0, 100.0, n)
+    add("fig09a", "Fig 9(a): storage stiffness (Eq 12)", "T/tau", "K'/E0", (0.0, 100.0),
+        (0.4, 1.0), Curve("K'/E0", x, rope.storage_stiffness(x * rope.tau) / rope.E0A))
+    x = np.linspace(0.0, 2.0, n)
+    add("fig09b", "Fig 9(b): storage stiffness, short periods (Eq 12)", "T/tau", "K'/E0",
+        (0.0, 2.0), (0.95, 1.0),
+        Curve("K'/E0", x, rope.storage_stiffness(x * rope.tau) / rope.E0A))
+    add("fig10", "Fig 10: damping ratio at the natural period (Eq 15)", "T_N/tau",
+        "damping ratio [%]", (0.0, 2.0), (0.0, 10.0),
+        Curve("zeta", x, 100.0 * rope.damping_ratio(x * rope.tau)))
+
+    for f in figs:
+        _draw(f, dpi)
+        _log.info("wrote %s", f.path)
+    return {f.name: f for f in figs}
