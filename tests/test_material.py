@@ -177,8 +177,7 @@ def test_boltzmann_identity_relaxation_creep(model):
     # E(t) J(0) + int_0^t E(t - s) J'(s) ds = 1 for every t (unit stress from the strain
     # history J through Eq 1); J' by a central difference of the package's J, E the
     # independent formula.
-    E = (lambda s: w_E(s, W_INF, W_ARMS)) if isinstance(model, Wiechert) and model.n_arms == 3 \
-        else (lambda s: sls_E(s, model.E0A, model.AE_inf, model.tau))
+    E = lambda s: w_E(s, model.AE_inf, model.arms)             # noqa: E731
     h = 1e-4 * TAU
 
     def dJ(s):
