@@ -11,6 +11,7 @@ the states carried over unchanged and the algebraic variables re-solved.
 from __future__ import annotations
 
 import contextlib
+import logging
 import os
 import re
 import sys
@@ -26,6 +27,8 @@ from .dae import Dae
 from .errors import SolverError
 
 __all__ = ["SimResult", "simulate", "consistent_z", "Switch"]
+
+_log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -99,7 +102,7 @@ def consistent_z(dae: Dae, x, p, u, t: float = 0.0, z_guess=None) -> np.ndarray:
 
 @contextlib.contextmanager
 def _c_stderr():
-    """Capture what C code (SUNDIALS) writes to file descriptor 2; replay it on exit.
+    """Capture what C code (SUNDIALS) writes to file descriptor 2 (the caller logs it).
 
     IDAS reports the time it reached only there ("At t = ..., mxstep steps taken ...").
     """
@@ -121,16 +124,28 @@ def _c_stderr():
             os.close(saved)
             tmp.seek(0)
             box["text"] = tmp.read().decode(errors="replace")
-            if box["text"]:
-                sys.stderr.write(box["text"][-4000:])
 
 
 def _time_reached(msg: str) -> float | None:
-    m = re.findall(r"t\s*=\s*([-+0-9.eE]+)", msg)
-    try:
-        return float(m[-1]) if m else None
-    except ValueError:
-        return None
+    """Last time IDAS reports in its diagnostics (``"At t = 0.999984, ..."``), or ``None``."""
+    m = re.findall(r"\bt\s*=\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)", msg)
+    return float(m[-1]) if m else None
+
+
+def _diagnostic(text: str) -> str:
+    """The last IDAS diagnostic line of captured solver output (CasADi warnings skipped)."""
+    lines = [ln.strip() for ln in text.splitlines()
+             if ln.strip() and not ln.lstrip().startswith("CasADi -")]
+    return lines[-1] if lines else ""
+
+
+def _regrid(U: np.ndarray, t_user: np.ndarray, t: np.ndarray, u_mode: str) -> np.ndarray:
+    """Inputs given on ``t_user`` carried to the finer grid ``t`` (switch times added)."""
+    if U.shape[1] == 0:
+        return np.zeros((len(t), 0))
+    if u_mode == "hold":
+        return U[np.searchsorted(t_user, t, side="right") - 1]
+    return np.column_stack([np.interp(t, t_user, U[:, j]) for j in range(U.shape[1])])
 
 
 def _input_matrix(dae: Dae, t: np.ndarray, u) -> np.ndarray:
@@ -232,9 +247,10 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
     for s in sw:
         if not t[0] < s.t < t[-1]:
             raise ValueError(f"switch time {s.t} s lies outside the run ({t[0]} s, {t[-1]} s)")
-    if sw:
-        t = np.union1d(t, [s.t for s in sw])
     U = _input_matrix(dae, t, u)
+    if sw:
+        t_user, t = t, np.union1d(t, [s.t for s in sw])
+        U = _regrid(U, t_user, t, u_mode)
 
     xv = dae.vector("x", x0) if x0 is None or isinstance(x0, Mapping) else np.asarray(x0, float)
     pv = dae.vector("p", p) if p is None or isinstance(p, Mapping) else np.asarray(p, float).copy()
@@ -247,7 +263,14 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
             "show_eval_warnings": False}
     opts.update(options or {})
 
-    bounds = [t[0]] + [s.t for s in sw] + [t[-1]]
+    # Restart points: parameter switches, and (hold mode with algebraic variables) the times
+    # where a held input jumps, since the algebraic variables then jump with it and IDAS
+    # must restart from re-solved consistent values.
+    nz = dae.size("z")
+    by_time = {s.t: s for s in sw}
+    jumps = t[1:-1][np.any(U[1:-1] != U[:-2], axis=1)] if (nz and nu and u_mode == "hold") \
+        else np.zeros(0)
+    bounds = [float(b) for b in np.union1d(np.r_[t[0], [s.t for s in sw], jumps], [t[-1]])]
     X = [xv]
     Z = [consistent_z(dae, xv, pv, U[0], t[0], z0)]
     stats: dict = {}
@@ -257,8 +280,9 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
         i0 = int(np.searchsorted(t, bounds[k]))
         i1 = int(np.searchsorted(t, bounds[k + 1]))
         if k > 0:
-            for name, val in sw[k - 1].values.items():
-                pv[dae.index("p", name)] = val
+            if bounds[k] in by_time:
+                for name, val in by_time[bounds[k]].values.items():
+                    pv[dae.index("p", name)] = val
             Z[-1] = consistent_z(dae, X[-1], pv, U[i0], t[i0], Z[-1])
         for j0 in range(i0, i1, chunk_steps):
             j1 = min(j0 + chunk_steps, i1)
@@ -275,14 +299,17 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
                                  u=Uk.T if Uk.size else ca.DM(Uk.shape[1], len(grid) - 1)), None
                 except RuntimeError as e:
                     res, err = None, e
+            text = captured.get("text", "")
             if err is not None:
-                idas_msg = captured.get("text", "").strip()
-                reached = _time_reached(idas_msg)
-                where = (f"t = {reached + grid[0]:.6g} s" if reached is not None
-                         else f"a time within ({grid[0]:g}, {grid[-1]:g}) s")
-                cause = str(err).strip().splitlines()[-1]
-                raise SolverError(f"IDAS failed on model {dae.name!r} at {where} (last output "
-                                  f"written t = {grid[0]:g} s): {cause} {idas_msg}".strip()) from None
+                diag = _diagnostic(text)
+                reached = _time_reached(diag)
+                where = (f"at t = {reached + grid[0]:.6g} s" if reached is not None else
+                         f"between t = {grid[0]:g} s and t = {grid[-1]:g} s (time reached not reported)")
+                flag = str(err).strip().splitlines()[-1]
+                raise SolverError(f"IDAS failed on model {dae.name!r} {where} of a run to "
+                                  f"t = {t[-1]:g} s: {flag}" + (f" [{diag}]" if diag else "")) from None
+            if text.strip():
+                _log.warning("IDAS on model %r: %s", dae.name, text.strip()[-2000:])
             wall += _time.perf_counter() - tic
             for key, v in F.stats().items():
                 if isinstance(v, (int, float)) and not isinstance(v, bool):
@@ -294,6 +321,9 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
 
     X = np.asarray(X)
     Z = np.asarray(Z).reshape(len(t), -1)
+    if nz and nu and u_mode == "hold" and np.any(U[-1] != U[-2]):
+        # the last sample's input only enters the outputs: make z consistent with it too
+        Z[-1] = consistent_z(dae, X[-1], pv, U[-1], t[-1], Z[-1])
     # outputs use the parameters in force at each time
     P = np.tile(p_start, (len(t), 1))
     pk = p_start.copy()
