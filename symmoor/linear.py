@@ -1,0 +1,734 @@
+"""Equilibrium, linearisation and frequency-domain analysis of any :class:`~symmoor.dae.Dae`.
+
+Everything here differentiates the one model Function ``dae.f(x, z, p, u, t) -> (ode, alg,
+out)`` (DESIGN.md section 4.5) and never re-derives physics:
+
+* :func:`equilibrium` solves ``ode = 0`` and ``alg = 0`` jointly with a CasADi
+  ``rootfinder`` (exact Jacobians), optionally holding named states fixed;
+* :func:`linearize` gives ``A, B, C, D`` of ``dx = A dx + B du``, ``dy = C dx + D du`` with
+  the algebraic variables eliminated::
+
+      A = f_x - f_z g_z^-1 g_x     B = f_u - f_z g_z^-1 g_u
+      C = h_x - h_z g_z^-1 g_x     D = h_u - h_z g_z^-1 g_u
+
+* :func:`modes` gives natural periods, damping ratios, mode shapes and relaxation modes;
+* :func:`complex_stiffness` and :func:`natural_period_from_stiffness` give the
+  period-dependent stiffness of a subsystem driven by prescribed harmonic motion and the
+  natural period from it (the paper's Eq 14 generalised).
+
+Harmonic convention: ``x(t) = Re(X exp(+i omega t))``, so ``s = i omega``.
+The CasADi Functions are built once per model (:class:`Linearizer`, cached per ``Dae``
+object) and evaluated many times.
+"""
+
+from __future__ import annotations
+
+import logging
+import weakref
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+from scipy.optimize import brentq
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import maximum_bipartite_matching
+
+from .dae import Dae
+from .errors import SolverError
+
+__all__ = ["OperatingPoint", "LinearModel", "Linearizer", "ModalTable", "equilibrium",
+           "linearize", "modes", "complex_stiffness", "natural_period_from_stiffness",
+           "linearizer"]
+
+log = logging.getLogger(__name__)
+
+_KINDS = ("x", "z", "p", "u")
+
+
+def _scalar_names(dae: Dae, kind: str, names: Sequence[str] | None = None) -> list[str]:
+    """Names of the scalar entries of ``kind``: ``"a.b"`` for size 1, ``"a.b[i]"`` otherwise."""
+    out = []
+    for n, s in zip(dae.names[kind], dae.sizes[kind]):
+        if names is None or n in names:
+            out.extend([n] if s == 1 else [f"{n}[{i}]" for i in range(s)])
+    return out
+
+
+def _indices(dae: Dae, kind: str, names: Sequence[str]) -> list[int]:
+    idx: list[int] = []
+    for n in names:
+        sl = dae.index(kind, n)
+        idx.extend(range(sl.start, sl.stop))
+    return idx
+
+
+# ---------------------------------------------------------------------------------------------
+# operating point
+# ---------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class OperatingPoint:
+    """A point ``(x, z, p, u, t)`` of a model, with named access ``op["block.key"]``.
+
+    Attributes
+    ----------
+    dae
+        The model.
+    x, z, p, u
+        States, algebraic variables, parameters and inputs [SI], 1-D arrays.
+    t
+        Time [s].
+    residual
+        Largest scaled residual ``max(|ode_i| / nominal_i, |alg_j|)`` at the point [-]
+        (``nan`` when not computed).
+    """
+
+    dae: Dae
+    x: np.ndarray
+    z: np.ndarray
+    p: np.ndarray
+    u: np.ndarray
+    t: float = 0.0
+    residual: float = float("nan")
+
+    def __post_init__(self):
+        for k in _KINDS:
+            v = np.array(getattr(self, k), dtype=float).ravel()
+            if v.shape != (self.dae.size(k),):
+                raise ValueError(f"operating point {k!r} must have {self.dae.size(k)} entries, "
+                                 f"got {v.shape[0]}")
+            v.setflags(write=False)
+            object.__setattr__(self, k, v)
+        object.__setattr__(self, "t", float(self.t))
+
+    @classmethod
+    def at(cls, dae: Dae, x=None, z=None, p=None, u=None, t: float = 0.0) -> OperatingPoint:
+        """Point from mappings of qualified names (others from the model defaults) or vectors.
+
+        The algebraic variables are solved for consistency (``alg = 0``) from ``z`` (or the
+        defaults) as a guess; the point need not be an equilibrium.
+        """
+        from .simulate import consistent_z
+
+        v = {k: (dae.vector(k, val) if val is None or isinstance(val, Mapping)
+                 else np.asarray(val, float)) for k, val in (("x", x), ("p", p), ("u", u))}
+        zg = dae.vector("z", z) if z is None or isinstance(z, Mapping) else np.asarray(z, float)
+        zc = consistent_z(dae, v["x"], v["p"], v["u"], t, zg)
+        return cls(dae, v["x"], zc, v["p"], v["u"], t)
+
+    def __getitem__(self, name: str):
+        """Value of a state, algebraic variable, parameter, input or output by qualified name."""
+        kind, sl = self.dae.find(name)
+        vec = self.outputs() if kind == "out" else getattr(self, kind)
+        v = vec[sl]
+        return float(v[0]) if v.size == 1 else v
+
+    def outputs(self) -> np.ndarray:
+        """Model outputs ``out`` at this point."""
+        _, _, out = self.dae.f(self.x, self.z, self.p, self.u, self.t)
+        return np.asarray(out, float).ravel()
+
+    def as_dict(self) -> dict[str, np.ndarray]:
+        """Every named x, z, p, u entry -> its value (1-D array)."""
+        d: dict[str, np.ndarray] = {}
+        for k in _KINDS:
+            d.update(self.dae.unpack(k, getattr(self, k)))
+        return d
+
+
+# ---------------------------------------------------------------------------------------------
+# the built Functions
+# ---------------------------------------------------------------------------------------------
+class Linearizer:
+    """CasADi Functions for equilibrium and linearisation of one model, built once.
+
+    Building the Jacobian Function costs far more than evaluating it; keep one
+    ``Linearizer`` per model (:func:`linearizer` caches them per ``Dae`` object).
+    Rootfinders are built lazily, one per set of fixed states and method; parameter
+    Jacobians lazily, one per set of parameters promoted to inputs.
+    """
+
+    def __init__(self, dae: Dae):
+        self.dae = dae
+        s = {k: ca.MX.sym(k, dae.size(k)) for k in _KINDS}
+        s["t"] = ca.MX.sym("t")
+        self._s = s
+        ode, alg, out = dae.f(s["x"], s["z"], s["p"], s["u"], s["t"])
+        self._exprs = (ode, alg, out)
+        rows = ca.vertcat(ode, alg, out)
+        cols = ca.vertcat(s["x"], s["z"], s["u"])
+        jac = ca.jacobian(rows, cols)
+        self._jac = ca.Function(f"{dae.name}_jac", [s[k] for k in (*_KINDS, "t")], [jac])
+        self._rootfinders: dict = {}
+        self._pjac: dict = {}
+        self._nom_x = np.where(dae.nominal["x"] > 0, dae.nominal["x"], 1.0) if dae.size("x") \
+            else np.zeros(0)
+        self._nom_z = np.where(dae.nominal["z"] > 0, dae.nominal["z"], 1.0) if dae.size("z") \
+            else np.zeros(0)
+
+    # -- equilibrium ------------------------------------------------------------------------
+    def _residual_names(self, free: Sequence[int]) -> list[str]:
+        xs = _scalar_names(self.dae, "x")
+        zs = _scalar_names(self.dae, "z")
+        return [f"ode {xs[i]}" for i in free] + [f"alg for {n}" for n in zs]
+
+    def _rootfinder(self, fixed_idx: tuple[int, ...], method: str, abstol: float, max_iter: int):
+        key = (fixed_idx, method, abstol, max_iter)
+        if key in self._rootfinders:
+            return self._rootfinders[key]
+        dae = self.dae
+        nx, nz, npar, nu = (dae.size(k) for k in _KINDS)
+        free = [i for i in range(nx) if i not in set(fixed_idx)]
+        nf = len(free)
+        w = ca.MX.sym("w", nf + nz)                            # scaled unknowns [x_free; z]
+        xfull = ca.MX.sym("xfull", nx)
+        p, u, t = ca.MX.sym("p", npar), ca.MX.sym("u", nu), ca.MX.sym("t")
+        sel = ca.DM(nx, nf)
+        for j, i in enumerate(free):
+            sel[i, j] = self._nom_x[i]
+        mask = np.ones(nx)
+        mask[free] = 0.0
+        x = xfull * ca.DM(mask) + ca.mtimes(sel, w[:nf])
+        z = w[nf:] * ca.DM(self._nom_z)
+        ode, alg, _ = dae.f(x, z, p, u, t)
+        res = ca.vertcat(ode[free] / ca.DM(self._nom_x[free]), alg)
+        g = ca.Function("g", [w, xfull, p, u, t], [res])
+        jac_sp = ca.jacobian_sparsity(res, w) if nf + nz else ca.Sparsity(0, 0)
+        self._check_structure(jac_sp, free)
+        opts: dict = {"error_on_fail": False, "max_iter": max_iter, "abstol": abstol}
+        if method == "newton":
+            opts["abstolStep"] = 1e-15
+        elif method == "kinsol":
+            opts["strategy"] = "linesearch"
+            opts["print_level"] = 0
+        else:
+            raise ValueError(f"method must be 'newton' or 'kinsol', got {method!r}")
+        rf = ca.rootfinder(f"{dae.name}_eq", method, g, opts)
+        self._rootfinders[key] = (rf, g, free)
+        return self._rootfinders[key]
+
+    def _check_structure(self, sp: ca.Sparsity, free: Sequence[int]) -> None:
+        """Raise a SolverError naming unknowns/equations if the Jacobian is structurally singular."""
+        n = sp.size1()
+        if n == 0:
+            return
+        rows, cols = sp.get_triplet()
+        m = csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
+        match = maximum_bipartite_matching(m, perm_type="column")   # row -> matched column
+        if np.all(match >= 0):
+            return
+        xs = _scalar_names(self.dae, "x")
+        unknowns = [xs[i] for i in free] + _scalar_names(self.dae, "z")
+        eqs = self._residual_names(free)
+        matched_cols = set(match[match >= 0].tolist())
+        empty_cols = sorted(set(range(n)) - set(cols.tolist()) if len(cols) else set(range(n)))
+        empty_rows = sorted(set(range(n)) - set(rows.tolist()) if len(rows) else set(range(n)))
+        undetermined = [unknowns[j] for j in range(n) if j not in matched_cols]
+        raise SolverError(
+            f"equilibrium of model {self.dae.name!r}: the Jacobian is structurally singular "
+            f"(rank {int(np.sum(match >= 0))} of {n}). "
+            f"Unknowns no equation depends on: {[unknowns[j] for j in empty_cols] or 'none'}; "
+            f"equations that depend on no unknown (e.g. pure integrators): "
+            f"{[eqs[i] for i in empty_rows] or 'none'}; undetermined unknowns: {undetermined}. "
+            f"Hold such states with fixed={{name: value}}.")
+
+    def equilibrium(self, p=None, u=None, *, x_guess=None, z_guess=None,
+                    fixed: Mapping[str, object] | None = None, t: float = 0.0,
+                    method: str = "newton", tol: float = 1e-9, max_iter: int = 100
+                    ) -> OperatingPoint:
+        """See :func:`equilibrium`."""
+        dae = self.dae
+        pv = _vec(dae, "p", p)
+        uv = _vec(dae, "u", u)
+        xg = _vec(dae, "x", x_guess)
+        zg = _vec(dae, "z", z_guess)
+        fixed = dict(fixed or {})
+        fixed_idx: list[int] = []
+        for name, val in fixed.items():
+            if name not in dae.names["x"]:
+                raise ValueError(f"fixed: {name!r} is not a state of model {dae.name!r}; "
+                                 f"states: {list(dae.names['x'])}")
+            sl = dae.index("x", name)
+            xg[sl] = np.broadcast_to(np.asarray(val, float).ravel(), (sl.stop - sl.start,))
+            fixed_idx.extend(range(sl.start, sl.stop))
+        rf, g, free = self._rootfinder(tuple(sorted(fixed_idx)), method, tol * 1e-3, max_iter)
+        w0 = np.r_[xg[free] / self._nom_x[free], zg / self._nom_z]
+        if w0.size:
+            w = np.asarray(rf(w0, xg, pv, uv, t), float).ravel()
+            r = np.asarray(g(w, xg, pv, uv, t), float).ravel()
+        else:
+            w, r = w0, np.zeros(0)
+        bad = ~np.isfinite(r) | (np.abs(r) > tol)
+        if np.any(bad) or not np.all(np.isfinite(w)):
+            names = self._residual_names(free)
+            order = np.argsort(-np.nan_to_num(np.abs(r), nan=np.inf))
+            worst = [f"{names[i]} = {r[i]:.3g}" for i in order if bad[i]][:10]
+            raise SolverError(f"equilibrium of model {dae.name!r} did not converge ({method}, "
+                              f"{max_iter} iterations at most, tolerance {tol:g} on scaled "
+                              f"residuals); remaining residuals: {', '.join(worst)}")
+        x = xg.copy()
+        x[free] = w[:len(free)] * self._nom_x[free]
+        z = w[len(free):] * self._nom_z
+        res = float(np.max(np.abs(r))) if r.size else 0.0
+        return OperatingPoint(dae, x, z, pv, uv, t, residual=res)
+
+    # -- linearisation ----------------------------------------------------------------------
+    def _param_jacobian(self, pidx: tuple[int, ...]) -> ca.Function:
+        if pidx not in self._pjac:
+            s = self._s
+            ode, alg, out = self._exprs
+            J = ca.jacobian(ca.vertcat(ode, alg, out), s["p"])[:, list(pidx)]
+            self._pjac[pidx] = ca.Function(f"{self.dae.name}_jacp",
+                                           [s[k] for k in (*_KINDS, "t")], [J])
+        return self._pjac[pidx]
+
+    def linearize(self, op: OperatingPoint, inputs: Sequence[str] | None = None,
+                  outputs: Sequence[str] | None = None) -> LinearModel:
+        """See :func:`linearize`."""
+        dae = self.dae
+        if op.dae is not dae:
+            raise ValueError(f"the operating point belongs to model {op.dae.name!r}, "
+                             f"not to {dae.name!r}")
+        nx, nz, nu = dae.size("x"), dae.size("z"), dae.size("u")
+        ny = dae.size("out")
+        inputs = list(dae.names["u"]) if inputs is None else list(inputs)
+        outputs = list(dae.names["out"]) if outputs is None else list(outputs)
+        u_names = [n for n in inputs if n in dae.names["u"]]
+        p_names = [n for n in inputs if n in dae.names["p"]]
+        unknown = [n for n in inputs if n not in u_names and n not in p_names]
+        if unknown:
+            raise ValueError(f"inputs: {unknown} are neither inputs nor parameters of model "
+                             f"{dae.name!r}; inputs: {list(dae.names['u'])}")
+        bad_out = [n for n in outputs if n not in dae.names["out"]]
+        if bad_out:
+            raise ValueError(f"outputs: {bad_out} are not outputs of model {dae.name!r}; "
+                             f"outputs: {list(dae.names['out'])}")
+        args = (op.x, op.z, op.p, op.u, op.t)
+        J = np.asarray(self._jac(*args), float).reshape(nx + nz + ny, nx + nz + nu)
+        cols, in_scalar = [], []
+        for n in inputs:                                     # keep the caller's order
+            if n in u_names:
+                cols.append(J[:, nx + nz + np.array(_indices(dae, "u", [n]), int)])
+            else:
+                pidx = tuple(_indices(dae, "p", [n]))
+                cols.append(np.asarray(self._param_jacobian(pidx)(*args), float)
+                            .reshape(nx + nz + ny, len(pidx)))
+            kind = "u" if n in u_names else "p"
+            in_scalar.extend(_scalar_names(dae, kind, [n]))
+        Jin = np.hstack(cols) if cols else np.zeros((nx + nz + ny, 0))
+        oidx = nx + nz + np.array(_indices(dae, "out", outputs), int)
+        fx, fz, fw = J[:nx, :nx], J[:nx, nx:nx + nz], Jin[:nx]
+        gx, gz, gw = J[nx:nx + nz, :nx], J[nx:nx + nz, nx:nx + nz], Jin[nx:nx + nz]
+        hx, hz, hw = J[oidx, :nx], J[oidx, nx:nx + nz], Jin[oidx]
+        if nz:
+            if np.linalg.cond(gz) > 1e14:
+                raise SolverError(f"model {dae.name!r}: the algebraic Jacobian g_z is singular at "
+                                  f"the operating point (index > 1 or a degenerate point); "
+                                  f"algebraic variables {list(dae.names['z'])}")
+            sol = np.linalg.solve(gz, np.hstack([gx, gw]))
+            gx_, gw_ = sol[:, :nx], sol[:, nx:]
+            A, B = fx - fz @ gx_, fw - fz @ gw_
+            C, D = hx - hz @ gx_, hw - hz @ gw_
+        else:
+            A, B, C, D = fx, fw, hx, hw
+        return LinearModel(A=A, B=B, C=C, D=D, states=tuple(_scalar_names(dae, "x")),
+                           inputs=tuple(in_scalar),
+                           outputs=tuple(_scalar_names(dae, "out", outputs)), op=op)
+
+
+def _vec(dae: Dae, kind: str, val) -> np.ndarray:
+    if val is None or isinstance(val, Mapping):
+        return dae.vector(kind, val).astype(float).copy()
+    v = np.asarray(val, float).ravel().copy()
+    if v.shape != (dae.size(kind),):
+        raise ValueError(f"{kind} must have {dae.size(kind)} entries, got {v.size}")
+    return v
+
+
+_CACHE: dict[int, tuple[weakref.ref, Linearizer]] = {}
+
+
+def linearizer(dae: Dae) -> Linearizer:
+    """The :class:`Linearizer` of ``dae``, built on first use and cached per model object."""
+    hit = _CACHE.get(id(dae))
+    if hit is not None and hit[0]() is dae:
+        return hit[1]
+    lin = Linearizer(dae)
+    key = id(dae)
+    _CACHE[key] = (weakref.ref(dae, lambda _r, k=key: _CACHE.pop(k, None)), lin)
+    return lin
+
+
+def equilibrium(dae: Dae, p=None, u=None, *, x_guess=None, z_guess=None,
+                fixed: Mapping[str, object] | None = None, t: float = 0.0,
+                method: str = "newton", tol: float = 1e-9, max_iter: int = 100
+                ) -> OperatingPoint:
+    """Static equilibrium: ``ode(x, z, p, u, t) = 0`` and ``alg = 0`` solved jointly.
+
+    Unknowns are scaled by their nominal values and ODE residuals divided by the nominal
+    value of their state; CasADi's ``rootfinder`` uses the exact Jacobian of ``dae.f``.
+
+    Parameters
+    ----------
+    dae
+        The model.
+    p, u
+        Parameters and (constant, e.g. mean-load) inputs: mappings of qualified names (others
+        take the defaults) or full vectors.
+    x_guess, z_guess
+        Start of the iteration (mapping or vector); default the model's default values.
+    fixed
+        ``{state name: value}`` held at the given value, its ODE dropped (a free integrator
+        such as yaw with no restoring, or a pure-integrator state).
+    t
+        Time [s] at which the model is evaluated.
+    method
+        ``"newton"`` (CasADi's Newton) or ``"kinsol"`` (SUNDIALS KINSOL with line search).
+    tol
+        Largest accepted scaled residual [-].
+    max_iter
+        Iteration limit.
+
+    Returns
+    -------
+    OperatingPoint
+
+    Raises
+    ------
+    SolverError
+        When the Jacobian is structurally singular (names the states no equation
+        determines and the equations that depend on no unknown), or when the iteration
+        does not converge (names the residuals that remain large).
+    """
+    return linearizer(dae).equilibrium(p, u, x_guess=x_guess, z_guess=z_guess, fixed=fixed,
+                                       t=t, method=method, tol=tol, max_iter=max_iter)
+
+
+# ---------------------------------------------------------------------------------------------
+# linear model
+# ---------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class LinearModel:
+    """``d(dx)/dt = A dx + B du``, ``dy = C dx + D du`` with named scalar entries.
+
+    Attributes
+    ----------
+    A, B, C, D
+        State-space matrices [SI per SI], shapes ``(nx, nx)``, ``(nx, nu)``, ``(ny, nx)``,
+        ``(ny, nu)``.
+    states, inputs, outputs
+        Scalar names in matrix order (``"block.key"``, or ``"block.key[i]"`` for an entry of
+        a vector-valued variable). Inputs may be model inputs or promoted parameters.
+    op
+        The operating point of the linearisation.
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    states: tuple[str, ...]
+    inputs: tuple[str, ...]
+    outputs: tuple[str, ...]
+    op: OperatingPoint | None = field(default=None, repr=False)
+
+    def _pos(self, kind: str, name: str | int) -> int:
+        seq = {"x": self.states, "u": self.inputs, "y": self.outputs}[kind]
+        if isinstance(name, (int, np.integer)):
+            return int(name)
+        try:
+            return seq.index(name)
+        except ValueError:
+            raise KeyError(f"{name!r} is not among the linear model's "
+                           f"{ {'x': 'states', 'u': 'inputs', 'y': 'outputs'}[kind]}: "
+                           f"{list(seq)}") from None
+
+    def input_index(self, name: str | int) -> int:
+        """Column of ``B``/``D`` of an input (name or index)."""
+        return self._pos("u", name)
+
+    def output_index(self, name: str | int) -> int:
+        """Row of ``C``/``D`` of an output (name or index)."""
+        return self._pos("y", name)
+
+    def state_index(self, name: str | int) -> int:
+        """Row/column of ``A`` of a state (name or index)."""
+        return self._pos("x", name)
+
+    def poles(self) -> np.ndarray:
+        """Eigenvalues of ``A`` [1/s]."""
+        return np.linalg.eigvals(self.A) if self.A.size else np.zeros(0, complex)
+
+    def transfer(self, omega) -> np.ndarray:
+        """``H(i omega) = C (i omega I - A)^-1 B + D``, shape ``(n_omega, ny, nu)``.
+
+        ``omega`` [rad/s], scalar or 1-D; convention ``x(t) = Re(X exp(+i omega t))``.
+        """
+        w = np.atleast_1d(np.asarray(omega, float)).ravel()
+        n = self.A.shape[0]
+        if n == 0:
+            return np.broadcast_to(self.D.astype(complex), (w.size, *self.D.shape)).copy()
+        M = 1j * w[:, None, None] * np.eye(n) - self.A[None]
+        X = np.linalg.solve(M, np.broadcast_to(self.B.astype(complex), (w.size, *self.B.shape)))
+        return self.C[None] @ X + self.D[None]
+
+    def frequency_response(self, periods) -> np.ndarray:
+        """:meth:`transfer` at ``omega = 2 pi / period``; ``periods`` [s] > 0."""
+        T = np.atleast_1d(np.asarray(periods, float)).ravel()
+        if np.any(~np.isfinite(T)) or np.any(T <= 0):
+            raise ValueError(f"periods must be positive and finite [s], got {periods!r}")
+        return self.transfer(2 * np.pi / T)
+
+
+def linearize(dae: Dae, op: OperatingPoint, inputs: Sequence[str] | None = None,
+              outputs: Sequence[str] | None = None) -> LinearModel:
+    """State-space model at ``op`` by exact Jacobians of ``dae.f``, algebraic variables eliminated.
+
+    Parameters
+    ----------
+    dae
+        The model (the one ``op`` belongs to).
+    op
+        Operating point (an equilibrium or any consistent point, :meth:`OperatingPoint.at`).
+    inputs
+        Qualified names of model inputs and/or parameters (parameters are promoted to
+        inputs); default all of ``u``. Order kept.
+    outputs
+        Qualified output names; default all of ``out``.
+
+    Returns
+    -------
+    LinearModel
+        With ``A = f_x - f_z g_z^-1 g_x``, ``B = f_w - f_z g_z^-1 g_w``,
+        ``C = h_x - h_z g_z^-1 g_x``, ``D = h_w - h_z g_z^-1 g_w`` (``w`` the inputs).
+
+    Raises
+    ------
+    SolverError
+        When ``g_z`` is singular (the DAE is not of index 1 at ``op``).
+    """
+    return linearizer(dae).linearize(op, inputs, outputs)
+
+
+# ---------------------------------------------------------------------------------------------
+# modes
+# ---------------------------------------------------------------------------------------------
+def _displacement_like(A: np.ndarray, tol: float = 1e-12) -> np.ndarray:
+    """States whose row of ``A`` is a unit entry on another state (``dq/dt = v``)."""
+    n = A.shape[0]
+    out = np.zeros(n, bool)
+    for i in range(n):
+        nz = np.flatnonzero(np.abs(A[i]) > tol * max(1.0, np.abs(A[i]).max()))
+        out[i] = len(nz) == 1 and nz[0] != i and abs(A[i, nz[0]] - 1.0) <= 1e-9
+    return out
+
+
+@dataclass(frozen=True)
+class ModalTable:
+    """Eigen-analysis of a linear model: oscillatory modes and real (relaxation) modes.
+
+    Attributes
+    ----------
+    oscillatory
+        One dict per complex pair (``Im s > 0`` member), sorted by decreasing damped period:
+        ``eigenvalue`` [1/s], ``natural_period_s`` (undamped, ``2 pi / |s|``),
+        ``damped_period_s`` (``2 pi / |Im s|``), ``damping_ratio`` (``-Re s / |s|``, [-]),
+        ``dominant`` (state with the largest normalised shape entry), ``shape`` (state name
+        -> complex amplitude, normalised to 1 on the largest displacement-like entry).
+    relaxation
+        One dict per real eigenvalue, sorted by decreasing time constant: ``eigenvalue``,
+        ``time_constant_s`` (``-1/s`` [s]; negative for an unstable mode, ``inf`` at 0),
+        ``dominant``, ``shape`` (normalised to 1 on its largest entry).
+    """
+
+    oscillatory: tuple[dict, ...]
+    relaxation: tuple[dict, ...]
+
+    def rows(self) -> list[dict]:
+        """All modes as dicts, oscillatory first, each with a ``kind`` key."""
+        return ([{"kind": "oscillatory", **r} for r in self.oscillatory]
+                + [{"kind": "relaxation", **r} for r in self.relaxation])
+
+    def to_text(self) -> str:
+        """Fixed-width text table of the modes."""
+        lines = ["oscillatory modes",
+                 f"{'#':>3} {'T_undamped [s]':>15} {'T_damped [s]':>14} {'zeta [%]':>10} "
+                 f"{'Re s [1/s]':>12}  dominant"]
+        for k, r in enumerate(self.oscillatory, 1):
+            lines.append(f"{k:>3} {r['natural_period_s']:>15.6g} {r['damped_period_s']:>14.6g} "
+                         f"{100 * r['damping_ratio']:>10.4f} {r['eigenvalue'].real:>12.4e}  "
+                         f"{r['dominant']}")
+        lines += ["relaxation modes", f"{'#':>3} {'time constant [s]':>18} {'s [1/s]':>12}  dominant"]
+        for k, r in enumerate(self.relaxation, 1):
+            lines.append(f"{k:>3} {r['time_constant_s']:>18.6g} {r['eigenvalue'].real:>12.4e}  "
+                         f"{r['dominant']}")
+        return "\n".join(lines)
+
+    def __str__(self) -> str:
+        return self.to_text()
+
+
+def modes(model: LinearModel | Dae, op: OperatingPoint | None = None, *,
+          shape_states: Sequence[str] | None = None, real_tol: float = 1e-10) -> ModalTable:
+    """Natural periods, damping ratios and mode shapes (python-control's ``damp`` convention).
+
+    Parameters
+    ----------
+    model
+        A :class:`LinearModel`, or a ``Dae`` together with ``op`` (linearised here).
+    op
+        Operating point when ``model`` is a ``Dae``.
+    shape_states
+        States on whose largest entry oscillatory shapes are normalised; default the
+        displacement-like states (row of ``A`` a unit entry on another state, ``dq/dt = v``),
+        or all states when there are none.
+    real_tol
+        An eigenvalue counts as real when ``|Im s| <= real_tol |s|``.
+    """
+    lm = linearize(model, op) if isinstance(model, Dae) else model
+    if isinstance(model, Dae) and op is None:
+        raise ValueError("modes(dae, op): an operating point is needed with a Dae")
+    n = lm.A.shape[0]
+    if n == 0:
+        return ModalTable((), ())
+    s, V = np.linalg.eig(lm.A)
+    if shape_states is None:
+        disp = _displacement_like(lm.A)
+        if not disp.any():
+            disp[:] = True
+    else:
+        disp = np.zeros(n, bool)
+        disp[[lm.state_index(k) for k in shape_states]] = True
+    osc, rel = [], []
+    for k in range(n):
+        sk, v = s[k], V[:, k]
+        mag = abs(sk)
+        is_real = abs(sk.imag) <= real_tol * max(mag, np.finfo(float).tiny)
+        if not is_real and sk.imag < 0:
+            continue
+        cand = np.where(disp, np.abs(v), -1.0) if not is_real else np.abs(v)
+        j = int(np.argmax(cand))
+        shape_vec = v / v[j]
+        shape = dict(zip(lm.states, shape_vec if not is_real else shape_vec.real))
+        dominant = lm.states[int(np.argmax(np.abs(shape_vec)))]
+        if is_real:
+            rel.append({"eigenvalue": complex(sk.real, 0.0),
+                        "time_constant_s": float(-1.0 / sk.real) if sk.real != 0 else np.inf,
+                        "dominant": dominant, "shape": shape})
+        else:
+            osc.append({"eigenvalue": complex(sk), "natural_period_s": float(2 * np.pi / mag),
+                        "damped_period_s": float(2 * np.pi / abs(sk.imag)),
+                        "damping_ratio": float(-sk.real / mag), "dominant": dominant, "shape": shape})
+    osc.sort(key=lambda r: -r["damped_period_s"])
+    rel.sort(key=lambda r: -abs(r["time_constant_s"]))
+    return ModalTable(tuple(osc), tuple(rel))
+
+
+# ---------------------------------------------------------------------------------------------
+# period-dependent stiffness and natural period
+# ---------------------------------------------------------------------------------------------
+_SIGNS = {"restoring": -1.0, "reaction": 1.0}
+
+
+def _sign(convention: str) -> float:
+    if convention not in _SIGNS:
+        raise ValueError(f"convention must be 'restoring' or 'reaction', got {convention!r}")
+    return _SIGNS[convention]
+
+
+def complex_stiffness(dae: Dae, op: OperatingPoint, motion_inputs: Sequence[str],
+                      force_outputs: Sequence[str], periods, *,
+                      convention: str = "restoring") -> np.ndarray:
+    """Complex stiffness ``K(T) = K'(T) + i K''(T)`` of a subsystem under prescribed motion.
+
+    The subsystem (e.g. a mooring-only model with the hull pose as inputs) is linearised at
+    ``op`` and its force response to harmonic motion ``X exp(i omega t)`` evaluated at
+    ``omega = 2 pi / T``. Sign convention: the force the subsystem exerts on the moving body
+    is ``F = -K X``, so a spring has ``K' > 0`` and a damper ``K'' > 0``.
+
+    Parameters
+    ----------
+    dae, op
+        Model and operating point.
+    motion_inputs
+        Names of the prescribed motions (inputs, or parameters promoted to inputs).
+    force_outputs
+        Names of the force outputs.
+    periods
+        Loading periods ``T`` [s].
+    convention
+        ``"restoring"``: the outputs are forces on the body (``K = -dF/dX``);
+        ``"reaction"``: they are reactions such as a rope tension that grows with the
+        motion (``K = +dF/dX``).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape ``(n_T, n_force, n_motion)`` [force unit per motion unit].
+    """
+    sign = _sign(convention)
+    lm = linearize(dae, op, inputs=list(motion_inputs), outputs=list(force_outputs))
+    return sign * lm.frequency_response(periods)
+
+
+def natural_period_from_stiffness(mass: float,
+                                  stiffness: Callable[[float], float] | LinearModel, *,
+                                  input: str | int = 0, output: str | int = 0,
+                                  convention: str = "restoring",
+                                  bracket: tuple[float, float] = (1e-3, 1e6),
+                                  n_scan: int = 400) -> float:
+    """Natural period ``T_N`` solving ``T_N = 2 pi sqrt(m / K'(T_N))`` (Eq 14 generalised).
+
+    Parameters
+    ----------
+    mass
+        (Virtual) mass of the one degree of freedom [kg, or the unit matching K'].
+    stiffness
+        Either a callable ``K'(T)`` [N/m] of the period [s], or a :class:`LinearModel` of a
+        subsystem under prescribed motion, with ``K'(T) = sign * Re H(2 pi / T)[output, input]``.
+    input, output
+        Name or index of the motion input and force output (LinearModel only).
+    convention
+        ``"restoring"`` or ``"reaction"`` as in :func:`complex_stiffness`.
+    bracket
+        Period range [s] searched: the residual ``K'(T) (T / 2 pi)^2 - m`` is scanned on
+        ``n_scan`` log-spaced periods and the smallest sign change refined by Brent's method.
+
+    Raises
+    ------
+    SolverError
+        When the residual does not change sign inside ``bracket``.
+    """
+    m = float(mass)
+    if not np.isfinite(m) or m <= 0:
+        raise ValueError(f"mass must be positive and finite, got {mass!r}")
+    lo, hi = (float(b) for b in bracket)
+    if not 0 < lo < hi:
+        raise ValueError(f"bracket must satisfy 0 < lo < hi [s], got {bracket!r}")
+    if isinstance(stiffness, LinearModel):
+        lm, sign = stiffness, _sign(convention)
+        i, j = lm.output_index(output), lm.input_index(input)
+
+        def kprime(T):
+            return sign * lm.frequency_response(T)[:, i, j].real
+    else:
+        def kprime(T):
+            return np.vectorize(lambda x: float(stiffness(x)), otypes=[float])(T)
+
+    def g(T):
+        T = np.asarray(T, float)
+        return kprime(T) * (T / (2 * np.pi)) ** 2 - m
+
+    grid = np.geomspace(lo, hi, n_scan)
+    vals = np.atleast_1d(g(grid))
+    change = np.flatnonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) <= 0)
+    if change.size == 0:
+        raise SolverError(f"natural_period_from_stiffness: K'(T) (T/2pi)^2 - m does not change sign "
+                          f"for T in [{lo:g}, {hi:g}] s (values {vals[0]:.3g} .. {vals[-1]:.3g}); "
+                          f"widen bracket")
+    k = int(change[0])
+    a, b = grid[k], grid[k + 1]
+    if vals[k] == 0:
+        return float(a)
+    return float(brentq(lambda T: float(np.ravel(g(T))[0]), a, b, xtol=1e-15 * b, rtol=4e-16,
+                        maxiter=200))
