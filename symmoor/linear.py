@@ -154,9 +154,7 @@ class Linearizer:
         s = {k: ca.MX.sym(k, dae.size(k)) for k in _KINDS}
         s["t"] = ca.MX.sym("t")
         self._s = s
-        ode, alg, out = dae.f(s["x"], s["z"], s["p"], s["u"], s["t"])
-        self._exprs = (ode, alg, out)
-        rows = ca.vertcat(ode, alg, out)
+        rows = ca.vertcat(*dae.f(s["x"], s["z"], s["p"], s["u"], s["t"]))
         cols = ca.vertcat(s["x"], s["z"], s["u"])
         jac = ca.jacobian(rows, cols)
         self._jac = ca.Function(f"{dae.name}_jac", [s[k] for k in (*_KINDS, "t")], [jac])
@@ -274,13 +272,16 @@ class Linearizer:
         return OperatingPoint(dae, x, z, pv, uv, t, residual=res)
 
     # -- linearisation ----------------------------------------------------------------------
-    def _param_jacobian(self, pidx: tuple[int, ...]) -> ca.Function:
+    def _param_jacobian(self, pidx: tuple[int, ...]):
+        """Jacobian w.r.t. the parameters ``pidx`` only (the others stay fixed inputs)."""
         if pidx not in self._pjac:
             s = self._s
-            ode, alg, out = self._exprs
-            J = ca.jacobian(ca.vertcat(ode, alg, out), s["p"])[:, list(pidx)]
-            self._pjac[pidx] = ca.Function(f"{self.dae.name}_jacp",
-                                           [s[k] for k in (*_KINDS, "t")], [J])
+            pick = ca.MX.sym("pick", len(pidx))
+            p = ca.MX(s["p"])
+            p[list(pidx)] = pick
+            J = ca.jacobian(ca.vertcat(*self.dae.f(s["x"], s["z"], p, s["u"], s["t"])), pick)
+            f = ca.Function(f"{self.dae.name}_jacp", [s[k] for k in (*_KINDS, "t")] + [pick], [J])
+            self._pjac[pidx] = lambda x, z, pv, u, t, f=f, i=list(pidx): f(x, z, pv, u, t, pv[i])
         return self._pjac[pidx]
 
     def linearize(self, op: OperatingPoint, inputs: Sequence[str] | None = None,

@@ -110,6 +110,7 @@ def test_jacobians_match_central_finite_differences():
     # the analytic structure is nontrivial: f_z and g_x both nonzero, so elimination matters
     assert abs(lm.A[0, 0] - J[0, 0]) < 1e-8 and abs(lm.A[0, 0] + op["toy.a"]) > 1e-3
     assert ABCD.shape == (nx + 3, nx + 3)
+    assert lm.transfer([0.1, 1.0]).shape == (2, 3, 3)           # (n_omega, ny, nu)
 
 
 def test_linearize_rejects_unknown_names():
@@ -154,6 +155,8 @@ def test_sdof_eigen_damping_matches_digest(T_N, zeta_digest, zeta_eq15):
     assert resid.max() < 1e-13
     text = table.to_text()
     assert "mass.x" in text and "rope.z1" in text and f"{100 * osc['damping_ratio']:.4f}" in text
+    same = modes(dae, op)                                          # Dae + op form
+    assert same.oscillatory[0]["eigenvalue"] == osc["eigenvalue"]
     kinds = [r["kind"] for r in table.rows()]
     assert kinds == ["oscillatory", "relaxation"]
 
