@@ -215,7 +215,7 @@ def assemble(blocks: Sequence[Block], name: str = "model") -> Dae:
     ode, alg, out = stack("ode"), stack("alg"), stack("out")
 
     qualified: dict[str, str] = {}
-    declared: list[ca.MX] = [_TIME]
+    declared: set[int] = {hash(_TIME)}     # node identity of pure symbols (== ca.is_equal here)
     for kind in KINDS:
         for q, v in var[kind].items():
             if q in qualified:
@@ -223,9 +223,9 @@ def assemble(blocks: Sequence[Block], name: str = "model") -> Dae:
             qualified[q] = kind
             if not _pure_symbol(v):
                 raise ModelError(f"{kind!r} entry {q!r} must be a pure symbol, got the expression {v}")
-            if any(v is d or ca.is_equal(v, d) for d in declared):
+            if hash(v) in declared:
                 raise ModelError(f"symbol {v} is declared twice (again as {q!r})")
-            declared.append(v)
+            declared.add(hash(v))
 
     missing = sorted(set(var["x"]) - set(ode))
     extra = sorted(set(ode) - set(var["x"]))
@@ -245,7 +245,7 @@ def assemble(blocks: Sequence[Block], name: str = "model") -> Dae:
     exprs = {**{f"ode {k}": v for k, v in ode.items()}, **{f"alg {k}": v for k, v in alg.items()},
              **{f"out {k}": v for k, v in out.items()}}
     for where, e in exprs.items():
-        free = [s for s in ca.symvar(e) if not any(s is d or ca.is_equal(s, d) for d in declared)]
+        free = [s for s in ca.symvar(e) if hash(s) not in declared]
         if free:
             raise ModelError(f"{where} uses undeclared symbols {[s.name() for s in free]}; "
                              f"declare them in some block's x, z, p or u")
