@@ -1,9 +1,12 @@
-"""Time equilibrium + linearisation + eigen-analysis on the SDOF mass-SLS model.
+"""Time equilibrium + linearisation + eigen-analysis after the model is built.
 
-Prints the first call (which builds the CasADi Functions of the model's Linearizer) and the
-median of repeated calls (Functions built once, evaluated many times). Last line: one JSON
-object with ``equilibrium_s``, ``linearize_s``, ``eigen_s``, ``total_s`` (medians per call)
-and ``first_call_s``, ``model_build_s``, ``repeats``.
+Models: the SDOF mass-SLS model (30/13 x 1e5 N/m, tau = 120 s, m from Eq 14 for T_N = 120 s),
+and a stand-in of the paper case's size until the spar model exists (3 planar DOFs, 9 lines
+with 3-arm Wiechert ropes: 33 states, 10^3 extra parameters). Prints the first call (which
+builds the CasADi Functions of the model's Linearizer) and the median of repeated calls.
+Last line: one JSON object with ``equilibrium_s``, ``linearize_s``, ``eigen_s``, ``total_s``
+(SDOF medians per call), ``first_call_s``, ``model_build_s``, ``repeats``, and the same
+figures with a ``proxy_`` prefix.
 
 Run from the repository root: ``PYTHONPATH=. python benchmarks/linear.py`` (or after
 ``pip install -e .``).
@@ -13,24 +16,45 @@ import json
 import statistics
 import time
 
+import casadi as ca
 import numpy as np
 
 import symmoor as sm
+from symmoor.dae import Block, assemble, sym
 from symmoor.linear import equilibrium, linearize, modes
 from symmoor.sdof import sdof_sls_model
 
 
-def main(repeats: int = 200) -> dict:
-    mat = sm.SLS(E0A=30e5, AE_inf=13e5, tau=120.0)
-    mass = float(mat.storage_stiffness(120.0)) * (120.0 / (2 * np.pi)) ** 2   # Eq 14, T_N = 120 s
-    tic = time.perf_counter()
-    dae = sdof_sls_model(mass, mat)
-    model_build = time.perf_counter() - tic
+def proxy_model() -> sm.Dae:
+    """Stand-in of the paper case's size: 33 states, about 10^3 parameters."""
+    mat = sm.Wiechert(AE_inf=1.3e6, arms=[(1e6, 12.0), (5e5, 120.0), (2e5, 1200.0)])
+    dofs = ("surge", "sway", "yaw")
+    q = {k: sym("hull", k) for k in dofs}
+    v = {"v" + k: sym("hull", "v" + k) for k in dofs}
+    extra = {f"c{i}": sym("hull", f"c{i}") for i in range(1000)}
+    blocks, force = [], dict.fromkeys(dofs, 0)
+    for i in range(9):
+        a = np.deg2rad(55.0 + 40.0 * i)
+        arm = (np.cos(a), np.sin(a), 10.0 * np.sin(a))
+        strain = sum(c * q[k] for c, k in zip(arm, dofs)) / 1000.0
+        rope = mat.block(f"line{i + 1}", signal=strain)
+        blocks.append(rope)
+        for c, k in zip(arm, dofs):
+            force[k] = force[k] - c * rope.out["tension"] / 1000.0
+    bias = 1e-12 * ca.sum1(ca.vertcat(*extra.values()))
+    ode = {**{k: v["v" + k] for k in dofs},
+           **{"v" + k: (force[k] - 1e4 * v["v" + k]) / 1e7 + bias for k in dofs}}
+    values = dict.fromkeys([*q, *v, *extra], 0.0)
+    blocks.append(Block("hull", x={**q, **v}, p=extra, ode=ode, out={"fx": force["surge"]},
+                        values=values))
+    return assemble(blocks, "proxy")
 
+
+def time_calls(dae: sm.Dae, repeats: int):
+    """First call and median per-call times [s] of equilibrium, linearize and modes."""
     tic = time.perf_counter()
-    table = modes(linearize(dae, equilibrium(dae)))
+    modes(linearize(dae, equilibrium(dae)))
     first = time.perf_counter() - tic
-
     te, tl, tm, tt = [], [], [], []
     for _ in range(repeats):
         t0 = time.perf_counter()
@@ -44,16 +68,40 @@ def main(repeats: int = 200) -> dict:
         tl.append(t2 - t1)
         tm.append(t3 - t2)
         tt.append(t3 - t0)
-    fig = {"equilibrium_s": statistics.median(te), "linearize_s": statistics.median(tl),
-           "eigen_s": statistics.median(tm), "total_s": statistics.median(tt),
-           "first_call_s": first, "model_build_s": model_build, "repeats": repeats}
+    med = statistics.median
+    return table, {"equilibrium_s": med(te), "linearize_s": med(tl), "eigen_s": med(tm),
+                   "total_s": med(tt), "first_call_s": first, "repeats": repeats}
+
+
+def _line(label, f):
+    return (f"{label}: first call {f['first_call_s'] * 1e3:.2f} ms; median of {f['repeats']}: "
+            f"equilibrium {f['equilibrium_s'] * 1e3:.3f} ms, linearize "
+            f"{f['linearize_s'] * 1e3:.3f} ms, eigen {f['eigen_s'] * 1e3:.3f} ms, "
+            f"total {f['total_s'] * 1e3:.3f} ms")
+
+
+def main(repeats: int = 200) -> dict:
+    mat = sm.SLS(E0A=30e5, AE_inf=13e5, tau=120.0)
+    mass = float(mat.storage_stiffness(120.0)) * (120.0 / (2 * np.pi)) ** 2   # Eq 14, T_N = 120 s
+    tic = time.perf_counter()
+    dae = sdof_sls_model(mass, mat)
+    build = time.perf_counter() - tic
+    table, fig = time_calls(dae, repeats)
+    fig["model_build_s"] = build
+    tic = time.perf_counter()
+    proxy = proxy_model()
+    pbuild = time.perf_counter() - tic
+    _, pfig = time_calls(proxy, max(repeats // 4, 5))
+    pfig["model_build_s"] = pbuild
     print("SDOF mass on SLS spring (30/13 x 1e5 N/m, tau = 120 s, T_N = 120 s)")
     print(table.to_text())
-    print(f"model build {model_build * 1e3:.2f} ms; first call (builds Functions) "
-          f"{first * 1e3:.2f} ms")
-    print(f"median of {repeats}: equilibrium {fig['equilibrium_s'] * 1e3:.3f} ms, "
-          f"linearize {fig['linearize_s'] * 1e3:.3f} ms, eigen {fig['eigen_s'] * 1e3:.3f} ms, "
-          f"total {fig['total_s'] * 1e3:.3f} ms")
+    print(f"SDOF model build {build * 1e3:.2f} ms")
+    print(_line("SDOF", fig))
+    print(f"proxy (nx = {proxy.size('x')}, np = {proxy.size('p')}) model build "
+          f"{pbuild * 1e3:.1f} ms")
+    print(_line("proxy", pfig))
+    fig.update({f"proxy_{k}": val for k, val in pfig.items()})
+    fig.update(proxy_nx=proxy.size("x"), proxy_np=proxy.size("p"))
     print(json.dumps(fig))
     return fig
 

@@ -35,7 +35,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import maximum_bipartite_matching
 
 from .dae import Dae
-from .errors import SolverError
+from .errors import ModelError, SolverError
 from .statespace import LinearModel, ModalTable, modes
 
 __all__ = ["OperatingPoint", "LinearModel", "Linearizer", "ModalTable", "equilibrium",
@@ -54,6 +54,12 @@ def _scalar_names(dae: Dae, kind: str, names: Sequence[str] | None = None) -> li
         if names is None or n in names:
             out.extend([n] if s == 1 else [f"{n}[{i}]" for i in range(s)])
     return out
+
+
+def _slices(dae: Dae, kind: str) -> dict[str, slice]:
+    """Name -> slice of every entry of ``kind``, in one pass."""
+    ends = np.cumsum((0, *dae.sizes[kind]))
+    return {n: slice(int(a), int(b)) for n, a, b in zip(dae.names[kind], ends[:-1], ends[1:])}
 
 
 def _indices(dae: Dae, kind: str, names: Sequence[str]) -> list[int]:
@@ -159,11 +165,42 @@ class Linearizer:
         jac = ca.jacobian(rows, cols)
         self._jac = ca.Function(f"{dae.name}_jac", [s[k] for k in (*_KINDS, "t")], [jac])
         self._rootfinders: dict = {}
+        self._defaults: dict[str, np.ndarray] = {}
+        self._names = {k: _slices(dae, k) for k in _KINDS}
         self._pjac: dict = {}
         self._nom_x = np.where(dae.nominal["x"] > 0, dae.nominal["x"], 1.0) if dae.size("x") \
             else np.zeros(0)
         self._nom_z = np.where(dae.nominal["z"] > 0, dae.nominal["z"], 1.0) if dae.size("z") \
             else np.zeros(0)
+
+    def vector(self, kind: str, val=None) -> np.ndarray:
+        """Like ``Dae.vector`` (mapping of names over the defaults, or a full vector), cached.
+
+        The default vector is built once; a mapping then only overwrites its entries, so a
+        model with 10^3 parameters costs no per-call loop over all names.
+        """
+        dae = self.dae
+        if val is not None and not isinstance(val, Mapping):
+            v = np.asarray(val, float).ravel().copy()
+            if v.shape != (dae.size(kind),):
+                raise ValueError(f"{kind} must have {dae.size(kind)} entries, got {v.size}")
+            return v
+        if kind not in self._defaults:
+            try:
+                self._defaults[kind] = dae.vector(kind)
+            except ModelError:                      # an entry without default: no caching
+                return dae.vector(kind, val).astype(float)
+        v = self._defaults[kind].copy()
+        for name, value in (val or {}).items():
+            if name not in self._names[kind]:
+                raise ModelError(f"model {dae.name!r} has no {kind!r} entry named {name!r}")
+            sl = self._names[kind][name]
+            arr = np.asarray(value, float).ravel()
+            if arr.size not in (1, sl.stop - sl.start):
+                raise ModelError(f"{kind!r} entry {name!r} has size {sl.stop - sl.start}, "
+                                 f"got a value of size {arr.size}")
+            v[sl] = arr
+        return v
 
     # -- equilibrium ------------------------------------------------------------------------
     def _residual_names(self, free: Sequence[int]) -> list[str]:
@@ -237,10 +274,10 @@ class Linearizer:
                     ) -> OperatingPoint:
         """See :func:`equilibrium`."""
         dae = self.dae
-        pv = _vec(dae, "p", p)
-        uv = _vec(dae, "u", u)
-        xg = _vec(dae, "x", x_guess)
-        zg = _vec(dae, "z", z_guess)
+        pv = self.vector("p", p)
+        uv = self.vector("u", u)
+        xg = self.vector("x", x_guess)
+        zg = self.vector("z", z_guess)
         fixed = dict(fixed or {})
         fixed_idx: list[int] = []
         for name, val in fixed.items():
@@ -336,15 +373,6 @@ class Linearizer:
         return LinearModel(A=A, B=B, C=C, D=D, states=tuple(_scalar_names(dae, "x")),
                            inputs=tuple(in_scalar),
                            outputs=tuple(_scalar_names(dae, "out", outputs)), op=op)
-
-
-def _vec(dae: Dae, kind: str, val) -> np.ndarray:
-    if val is None or isinstance(val, Mapping):
-        return dae.vector(kind, val).astype(float).copy()
-    v = np.asarray(val, float).ravel().copy()
-    if v.shape != (dae.size(kind),):
-        raise ValueError(f"{kind} must have {dae.size(kind)} entries, got {v.size}")
-    return v
 
 
 _CACHE: dict[int, tuple[weakref.ref, Linearizer]] = {}

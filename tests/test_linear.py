@@ -237,6 +237,8 @@ def test_equilibrium_cubic_spring_known_root(method):
     # another load, given by name: F = k x + c x^3 at x = -1.5
     op2 = equilibrium(dae, p={"body.F": 3.0 * -1.5 + 0.7 * -1.5 ** 3}, x_guess={"body.x": -1.0})
     assert abs(op2["body.x"] + 1.5) < 1e-10
+    with pytest.raises(sm.ModelError, match="body.G"):
+        equilibrium(dae, p={"body.G": 1.0})
 
 
 def test_equilibrium_free_state_is_named_and_can_be_fixed():
