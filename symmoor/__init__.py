@@ -11,6 +11,9 @@ from .errors import CaseError, ModelError, SolverError, SymmoorError
 from .material import SLS, Wiechert
 from .simulate import SimResult, Switch, simulate
 from .ropedata import RopeTests, load_rope_tests
+from .linear import (LinearModel, Linearizer, ModalTable, OperatingPoint, complex_stiffness,
+                     equilibrium, linearize, modes, natural_period_from_stiffness)
+from .sdof import sdof_sls_model
 from .design import FitResult, TauSelection, fit_all, fit_sls, fit_wiechert, select_tau
 
 __version__ = "0.1.0"
@@ -18,5 +21,7 @@ __version__ = "0.1.0"
 __all__ = [
     "Block", "Dae", "assemble", "SLS", "Wiechert", "simulate", "SimResult", "Switch",
     "select_tau", "TauSelection", "fit_sls", "fit_wiechert", "fit_all", "FitResult",
-    "load_rope_tests", "RopeTests", "CaseError", "ModelError", "SolverError", "SymmoorError", "__version__",
+    "load_rope_tests", "RopeTests", "equilibrium", "linearize", "modes", "complex_stiffness",
+    "natural_period_from_stiffness", "OperatingPoint", "LinearModel", "ModalTable", "Linearizer",
+    "sdof_sls_model", "CaseError", "ModelError", "SolverError", "SymmoorError", "__version__",
 ]

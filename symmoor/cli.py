@@ -9,10 +9,13 @@ from .errors import SymmoorError
 
 
 def _run(args: argparse.Namespace) -> int:
+    from .plots.design import fig11
     from .plots.material import material_figures
 
-    paths = material_figures(args.out)
-    print(f"material study (OMAE2010-20040 Figs 2-11): {len(paths)} figures written to {args.out}")
+    figs = material_figures(args.out)
+    paths = [f.path for f in figs.values()] + [fig11(args.out)["path"]]
+    print(f"material study (OMAE2010-20040 Figs 2-7, 9-11): {len(paths)} figures written to "
+          f"{args.out}")
     for p in paths:
         print(f"  {p}")
     return 0
