@@ -205,16 +205,15 @@ def _initial_guess(L, w, EA, X, Z):
     V_el = T_el * Z / np.maximum(C, 1e-300) + 0.5 * W
     H0 = np.where(taut, np.maximum(H_el, H_cat), H_cat)
     V0 = np.where(taut, V_el, V_cat)
-    scale = np.abs(W) + EAeq * 1e-6
-    H0 = np.maximum(H0, 1e-8 * scale)
+    H0 = np.maximum(H0, 1e-8 * (np.abs(W) + 1.0))
     return H0, V0
 
 
 def _newton(L, w, EA, X, Z, cb, H0, V0, tol=1e-12, maxiter=60):
-    """Damped Newton on (log H, V) for all points at once; returns H, V, converged, iterations.
+    """Damped Newton on (H, V), H stored as log H > 0, for all points at once; returns H, V, converged, iterations.
 
-    Each iteration takes the Newton step (limited to a factor e^2 on H and to the line's weight
-    scale on V) and halves it until the residual norm decreases; the residual and Jacobian of
+    Each iteration takes the Newton step in (H, V) (limited to a factor 10 on H and to the
+    line's weight scale on V) and halves it until the residual norm decreases; the residual and Jacobian of
     the accepted point serve the next iteration.
     """
     Lt = L.sum(0)
@@ -242,14 +241,17 @@ def _newton(L, w, EA, X, Z, cb, H0, V0, tol=1e-12, maxiter=60):
         det = np.where(det == 0.0, 1e-300, det)
         de = -(d * rx[act] - bb * rz[act]) / det
         dv = -(-c * rx[act] + a * rz[act]) / det
-        lim = np.maximum(np.abs(de) / 2.0, np.abs(dv) / (scale_V[act] + np.abs(v) + Hc))
+        # de = dH / H of the linear Newton step; keep H within [H/10, 10 H] per step and the V
+        # change within the line's weight scale
+        lim = np.maximum(np.maximum(-de / 0.9, de / 9.0), np.abs(dv) / (scale_V[act] + np.abs(v) + Hc))
         f = np.where(lim > 1.0, 1.0 / lim, 1.0)
         de, dv = de * f, dv * f
         step = np.ones_like(e)
         pend = np.arange(act.size)                     # positions in act still backtracking
         for _ in range(40):
             g = act[pend]
-            en, vn = e[pend] + step[pend] * de[pend], v[pend] + step[pend] * dv[pend]
+            en = e[pend] + np.log1p(step[pend] * de[pend])
+            vn = v[pend] + step[pend] * dv[pend]
             rxn, rzn, Jn = resid(en, vn, g)
             nn = np.hypot(rxn, rzn)
             ok = (nn < nrm[g] * (1.0 - 1e-4 * step[pend]) + tol * Lt[g]) & np.isfinite(nn)
@@ -369,19 +371,32 @@ def _failure(spans, L, w, EA, strain, max_strain, i):
 
 
 def solve_segments(span_x, span_z, length, EA, w, cb=0.0, max_strain=MAX_STRAIN, raise_on_failure=True):
-    """Vectorised :func:`solve_segment`: one single-segment line per entry (all arrays broadcast).
+    """Vectorised solve of many independent lines, one per entry.
+
+    Parameters
+    ----------
+    span_x, span_z
+        Fairlead spans [m], shape ``(n,)``.
+    length, EA, w
+        Segment length [m], axial stiffness [N] and submerged weight [N/m]: shape ``(n,)`` for
+        single-segment lines or ``(n_seg, n)`` (anchor segment first) for multi-segment lines.
+    cb, max_strain
+        As :func:`solve_line`.
 
     Returns
     -------
     LineGridSolution
     """
-    X, Z, Ln, EAn, wn = np.broadcast_arrays(*(np.atleast_1d(np.asarray(v, dtype=float))
-                                              for v in (span_x, span_z, length, EA, w)))
-    sol, _ = _solve_arrays(Ln[None].copy(), wn[None].copy(), EAn[None].copy(), X.copy(), Z.copy(),
-                           cb, max_strain)
+    X, Z = (np.atleast_1d(np.asarray(v, dtype=float)).ravel() for v in (span_x, span_z))
+    X, Z = np.broadcast_arrays(X, Z)
+    n = X.size
+    Ln, EAn, wn = (np.broadcast_to(np.asarray(v, float) if np.ndim(v) == 2 else
+                                   np.atleast_1d(np.asarray(v, float))[None], (np.shape(length)[0]
+                                   if np.ndim(length) == 2 else 1, n)).copy() for v in (length, EA, w))
+    sol, _ = _solve_arrays(Ln, wn, EAn, X.copy(), Z.copy(), cb, max_strain)
     if raise_on_failure and not sol.converged.all():
         i = int(np.nonzero(~sol.converged)[0][0])
-        raise _failure((X, Z), Ln[None], wn[None], EAn[None], sol.max_strain, max_strain, i)
+        raise _failure((X, Z), Ln, wn, EAn, sol.max_strain, max_strain, i)
     return sol
 
 

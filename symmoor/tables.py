@@ -40,8 +40,9 @@ _VERSION = "symmoor-tables-1"
 R_MARGIN = 152.4
 #: default half-height of the grid: 100 ft of heave and pitch motion of the fairlead [m]
 H_MARGIN = 30.48
-#: default grid steps [m]: 5 ft in r (digest section 7 item 16) and 20 ft in h
-R_STEP = 1.524
+#: default grid steps [m]: 10 ft in r and 20 ft in h (interpolation error in tension 3e-6 for
+#: the paper's line, tests/test_tables.py; digest section 7 item 16 suggests 5 ft)
+R_STEP = 3.048
 H_STEP = 6.096
 
 
@@ -198,12 +199,19 @@ class LineTables:
 
 
 def _solve_table(segments, cb, r, h) -> tuple[np.ndarray, np.ndarray]:
-    """Solve the grid: the middle h-row first, then every row started from it (continuation)."""
+    """Solve the grid: the middle h-row first, then every row started from it by the first-order
+    predictor ``(H, V) + K (0, h - h_row)`` with the row's analytic stiffness (continuation)."""
     j0 = len(h) // 2
     row = solve_line_grid(segments, r, h[j0], cb)
     R, Hh = np.meshgrid(r, h, indexing="ij")
-    guess = (np.repeat(row.H_fairlead[:, None], len(h), 1).ravel(),
-             np.repeat(row.V_fairlead[:, None] + 0.0, len(h), 1).ravel())
+    dz = Hh - h[j0]
+    K = row.stiffness
+    guess = ((row.H_fairlead[:, None] + K[:, 0, 1, None] * dz).ravel(),
+             (row.V_fairlead[:, None] + K[:, 1, 1, None] * dz).ravel())
+    bad = ~(guess[0] > 0)                               # predictor left H > 0: fall back
+    if bad.any():
+        guess[0][bad] = np.repeat(row.H_fairlead[:, None], len(h), 1).ravel()[bad]
+        guess[1][bad] = np.repeat(row.V_fairlead[:, None], len(h), 1).ravel()[bad]
     sol = solve_line_grid(segments, R.ravel(), Hh.ravel(), cb, guess=guess)
     return sol.H_fairlead.reshape(R.shape), sol.V_fairlead.reshape(R.shape)
 
