@@ -170,11 +170,15 @@ class MooringSpec:
                 if ra <= d["fairlead_radius"]:
                     raise CaseError(f"{lt.where}: anchor_radius {ra:g} m must exceed fairlead_radius "
                                     f"{d['fairlead_radius']:g} m")
+                mbl = min(s.MBL for s in segs)
                 try:
                     pre = solve_line(segs, ra - d["fairlead_radius"], h0, cb).tension
                 except CatenaryError as err:
                     raise CaseError(f"{lt.where}: anchor_radius = {ra:g} m: the line "
                                     f"({sum(s.length for s in segs):g} m) cannot reach its anchor: {err}") from None
+                if pre >= mbl:
+                    raise CaseError(f"{lt.where}: anchor_radius = {ra:g} m: the line ({sum(s.length for s in segs):g} m) "
+                                    f"cannot reach its anchor without breaking (pretension {pre:g} N >= MBL {mbl:g} N)")
             else:
                 pre = d["pretension"] if d["pretension"] is not None \
                     else d["pretension_fraction"] * min(s.MBL for s in segs)
