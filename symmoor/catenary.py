@@ -267,15 +267,6 @@ def _newton(L, w, EA, X, Z, cb, H0, V0, tol=1e-12, maxiter=60):
     return np.exp(eta), V, done, it
 
 
-def _as_rows(values, name, n):
-    arr = np.asarray(values, dtype=float)
-    if arr.ndim == 1:
-        arr = arr[:, None]
-    if arr.ndim != 2 or arr.shape[1] not in (1, n):
-        raise CatenaryError(f"{name} must have shape (n_segments,) or (n_segments, {n}), got {arr.shape}")
-    return arr
-
-
 def _check(L, w, EA, X, Z, cb, max_strain):
     for name, arr, test, what in (("length", L, L > 0, "positive"), ("EA", EA, EA > 0, "positive"),
                                   ("w", w, np.isfinite(w), "finite")):
