@@ -22,7 +22,8 @@ import numpy as np
 from .errors import CaseError
 from .units import SUFFIX_TO_SI
 
-__all__ = ["Table", "si_table", "read_toml", "embedded_case_path", "KIM2010_SPAR"]
+__all__ = ["Table", "si_table", "read_toml", "embedded_case_path", "KIM2010_SPAR", "Case",
+           "load_case"]
 
 #: file name of the embedded default case (OMAE2010-20040 spar)
 KIM2010_SPAR = "kim2010_spar.toml"
@@ -186,3 +187,90 @@ def read_toml(path: str | Path) -> Table:
     except tomllib.TOMLDecodeError as err:
         raise CaseError(f"case file {path} is not valid TOML: {err}") from None
     return si_table(raw)
+
+
+DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+
+
+@dataclass(frozen=True)
+class Case:
+    """A whole case in SI: the mooring, the hull, the environment and the run settings.
+
+    Attributes
+    ----------
+    title, source
+        Free text; ``source`` names where the numbers come from.
+    path
+        The file it was read from.
+    mooring
+        :class:`symmoor.mooring.MooringSpec`.
+    hull
+        :class:`symmoor.hull.HullSpec`.
+    environment
+        :class:`symmoor.environment.EnvironmentSpec`.
+    run
+        :class:`symmoor.storm.StormSettings` (defaults of ``symmoor run``).
+    dofs
+        Free rigid-body degrees of freedom.
+    wiechert
+        Arms ``((r_k, tau_k), ...)`` of the ``wiechert`` line model, ``sum r_k = r0 - 1``.
+    """
+
+    title: str
+    source: str
+    path: str
+    mooring: object
+    hull: object
+    environment: object
+    run: object
+    dofs: tuple[str, ...]
+    wiechert: tuple[tuple[float, float], ...]
+
+    def wiechert_arms(self, line) -> list[tuple[float, float]]:
+        """Wiechert arms of ``line``; their ``r_k`` are scaled so that ``sum r_k = r0 - 1``."""
+        total = sum(r for r, _ in self.wiechert)
+        scale = (line.r0 - 1.0) / total
+        return [(r * scale, tau) for r, tau in self.wiechert]
+
+
+def load_case(path: str | Path | None = None) -> Case:
+    """Read a case file (default: the embedded OMAE2010-20040 spar) into a :class:`Case` in SI.
+
+    Raises
+    ------
+    CaseError
+        For a missing, doubled, unknown or invalid field; the message names the field and
+        the value.
+    """
+    from .environment import EnvironmentSpec
+    from .hull import HullSpec
+    from .mooring import MooringSpec
+    from .storm import settings_from_table
+
+    path = Path(path) if path is not None else embedded_case_path()
+    t = read_toml(path)
+    dofs = t.get("dofs", list(DOF_NAMES))
+    if not isinstance(dofs, list) or not dofs or any(d not in DOF_NAMES for d in dofs) \
+            or len(set(dofs)) != len(dofs):
+        raise CaseError(f"dofs must be distinct names among {list(DOF_NAMES)}, got {dofs!r}")
+    rope = t.table("rope", optional=True)
+    r = rope.get("wiechert_r", [1.0, 1.0, 1.0])
+    tau = rope.get("wiechert_tau", [40.0, 120.0, 360.0])
+    if not (isinstance(r, list) and isinstance(tau, list) and len(r) == len(tau) and r):
+        raise CaseError(f"rope.wiechert_r and rope.wiechert_tau_s must be lists of equal length, "
+                        f"got {r!r} and {tau!r}")
+    for k, (rk, tk) in enumerate(zip(r, tau)):
+        if not (isinstance(rk, (int, float)) and rk > 0):
+            raise CaseError(f"rope.wiechert_r[{k}] must be positive, got {rk!r}")
+        if not (isinstance(tk, (int, float)) and tk > 0):
+            raise CaseError(f"rope.wiechert_tau_s[{k}] must be positive, got {tk!r}")
+    case = Case(
+        title=t.text("title", "untitled"), source=t.text("source", ""), path=str(path),
+        mooring=MooringSpec.from_table(t.table("mooring")),
+        hull=HullSpec.from_table(t.table("hull")),
+        environment=EnvironmentSpec.from_table(t.table("environment")),
+        run=settings_from_table(t.table("run", optional=True)),
+        dofs=tuple(d for d in DOF_NAMES if d in dofs),
+        wiechert=tuple((float(a), float(b)) for a, b in zip(r, tau)))
+    t.check_unused()
+    return case

@@ -1,0 +1,135 @@
+"""The spar model: hull, tabulated environment, and one line-force block per mooring line.
+
+:func:`spar_model` assembles one :class:`~symmoor.dae.Dae` for one rope model. Rope properties
+(``r0``, ``tau``), intact flags, load factors and the realisation's tables are parameters, so
+one built model serves every seed and rope setting (DESIGN.md sections 2 and 4).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+from scipy.optimize import fsolve
+
+from .case import Case
+from .dae import Dae, assemble
+from .errors import ModelError, SolverError
+from .forcing import Forcing
+from .hull import DOFS, HullModel, hull_forcing
+from .lineforce import LINE_MODELS, line_force_block
+from .mooring import restoring_force
+from .tables import LineTables, build_tables
+
+__all__ = ["spar_model", "SparParts", "build_parts", "mean_offset", "FORCING_MARGIN"]
+
+#: the environment tables run this long past the end of a run [s]: IDAS may step past its
+#: last output time and interpolate back
+FORCING_MARGIN = 120.0
+
+
+@dataclass(frozen=True)
+class SparParts:
+    """What a spar model is built from, built once per case and duration."""
+
+    case: Case
+    tables: LineTables
+    forcing: Forcing
+    duration: float
+
+    @property
+    def n_lines(self) -> int:
+        """Number of mooring lines."""
+        return len(self.tables)
+
+    def vertical_pretension(self) -> float:
+        """Total downward pull of the lines at zero offset [N]."""
+        return float(sum(t.forces(*self.case.mooring.span(t.line))[1] for t in self.tables))
+
+
+def build_parts(case: Case, duration: float | None = None) -> SparParts:
+    """Tables and the environment realisation (of the case's seed) for runs up to ``duration`` [s]."""
+    duration = float(case.run.duration if duration is None else duration)
+    tables = build_tables(case.mooring)
+    forcing = hull_forcing(case.hull, case.environment, duration + FORCING_MARGIN)
+    return SparParts(case, tables, forcing, duration)
+
+
+def mean_offset(parts: SparParts, hull: HullModel) -> np.ndarray:
+    """Static equilibrium pose (6) under the a-priori mean load with static line stiffness.
+
+    This is the dual-stiffness model's a-priori mean position (digest section 5.4): mean wind
+    (U^2 only), steady current drag and mean wave drift, balanced by the static mooring and
+    the hydrostatic restoring.
+    """
+    load = hull.mean_load().total()
+    K_hs = hull.hydrostatic_stiffness()
+    free = [DOFS.index(d) for d in hull.dofs]
+
+    def residual(qf):
+        q = np.zeros(6)
+        q[free] = qf
+        f_moor = restoring_force(parts.tables, q, "static")
+        # zero offset is in vertical balance: subtract the mooring's pull there
+        f0 = restoring_force(parts.tables, np.zeros(6), "static")
+        return (f_moor - f0 + load - K_hs @ q)[free] / 1e6
+
+    qf, info, ok, msg = fsolve(residual, np.zeros(len(free)), full_output=True, xtol=1e-12)
+    if ok != 1:
+        raise SolverError(f"no static equilibrium under the mean load {load[:2]} N: {msg}")
+    q = np.zeros(6)
+    q[free] = qf
+    return q
+
+
+def spar_model(case: Case, rope_model: str = "sls", *, parts: SparParts | None = None,
+               dofs: Sequence[str] | None = None) -> Dae:
+    """The spar in its environment, with every line on the rope model ``rope_model``.
+
+    Parameters
+    ----------
+    case
+        The case (SI), e.g. ``symmoor.load_case()`` for the paper's spar.
+    rope_model
+        One of ``static``, ``storm``, ``dual``, ``sls``, ``wiechert`` (DESIGN.md section 4.3).
+    parts
+        Tables and forcing from :func:`build_parts` (built here when ``None``); pass them to
+        build several rope models on the same tables and realisation.
+    dofs
+        Free degrees of freedom (default the case's).
+
+    Returns
+    -------
+    Dae
+        States ``hull.<dof>``, ``hull.<dof>_vel`` and the rope states ``line<i>.T_relax``;
+        parameters ``line<i>.intact``, ``line<i>.r0``, ``line<i>.tau``, ... and the tables
+        ``env.*``; outputs ``line<i>.tension`` [N], ``hull.surge`` [m], ..., loads.
+    """
+    if rope_model not in LINE_MODELS:
+        raise ModelError(f"unknown rope model {rope_model!r}; choose from {list(LINE_MODELS)}")
+    parts = parts or build_parts(case)
+    hull = HullModel(case.hull, parts.forcing, dofs=tuple(dofs or case.dofs),
+                     mooring_vertical_pretension=parts.vertical_pretension())
+    T_bar = None
+    if rope_model == "dual":
+        q_bar = mean_offset(parts, hull)
+        T_bar = [float(t.tension(*case.mooring.span(t.line, q_bar))) for t in parts.tables]
+    blocks = [parts.forcing.block()]
+    moor = 0
+    ref = hull.pose[:3]
+    for i, table in enumerate(parts.tables):
+        fl = hull.fairlead_position(table.line.fairlead_body)
+        kw = {"T_bar": T_bar[i]} if T_bar is not None else {}
+        if rope_model == "wiechert":
+            kw["arms"] = case.wiechert_arms(table.line)
+        b = line_force_block(f"line{i + 1}", table, fl, rope_model, reference=ref, **kw)
+        blocks.append(b)
+        moor = moor + _generalised(b)
+    blocks.append(hull.block(moor))
+    return assemble(blocks, name=f"spar_{rope_model}")
+
+
+def _generalised(block):
+    return ca.vertcat(block.out["force"], block.out["moment"])
