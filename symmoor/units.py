@@ -18,10 +18,11 @@ KN = 1000.0                 # kilonewton [N]
 TONNE = 1000.0              # metric tonne [kg]
 HOUR = 3600.0               # hour [s]
 MINUTE = 60.0               # minute [s]
+FT2 = FT * FT               # square foot [m^2]
 
 #: factor to SI for every unit suffix a case file may use
 SUFFIX_TO_SI = {
-    "m": 1.0, "ft": FT, "in": INCH, "mm": 1e-3,
+    "m": 1.0, "ft": FT, "m2": 1.0, "ft2": FT2, "in": INCH, "mm": 1e-3,
     "N": 1.0, "kN": KN, "lbf": LBF, "kip": KIP, "kips": KIP,
     "s": 1.0, "h": HOUR, "min": MINUTE,
     "mps": 1.0, "ftps": FT, "knot": KNOT, "kts": KNOT,
