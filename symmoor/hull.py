@@ -1,0 +1,502 @@
+"""The spar hull: a 6-DOF rigid body with hydrostatics, added mass, Morison strips, wind and drift.
+
+The truss spar of OMAE2010-20040 Table 2 (displacement 300,000 kips, D = 150 ft, draft 570 ft)
+is modelled as an equivalent cylinder of the same diameter whose draft gives the displacement
+(265 ft; digest section 7, item 6). All loads are written in the CasADi graph:
+
+* hydrostatics (linear): ``F_z = (rho g V - m g) - rho g A_wp heave``, roll/pitch moments
+  ``-(rho g I_wp + rho g V z_B - m g z_G) angle`` (this is ``rho g V GM`` when weight equals
+  buoyancy; the net upward ``rho g V - m g`` equals the mooring's vertical pretension, so the
+  hull is in equilibrium at zero offset with the lines attached);
+* Morison strips: inertia from the tabulated wave acceleration (``C_M``) plus added mass
+  ``C_a`` in the mass matrix; quadratic drag ``1/2 rho C_d D dz |u_r| u_r`` on the relative
+  velocity ``u_r = wave + current - hull strip velocity`` (horizontal, 2-D);
+* wind: ``1/2 rho_a C_s A |U_r| U_r``, ``U_r = (U(z_c) + u(t)) e_wind - hull velocity at z_c``;
+* slow drift (Newman) along the wave heading at the still-water line;
+* optional Froude-Krylov keel pressure in heave, optional linear damping per DOF;
+* the caller's external (mooring) generalised force.
+
+DOFs ``surge, sway, heave`` [m] are the displacements of the body origin O (still-water line
+above the spar centre at rest, z up) and ``roll, pitch, yaw`` [rad] the angles of
+``R = Rz(yaw) Ry(pitch) Rx(roll)``. Dynamics are linearised in the angles: the angle rates
+equal the angular velocity (small-angle Euler rates), and the mass matrix about O is constant.
+Moments are about O in global axes.
+
+References
+----------
+OMAE2010-20040 Table 2; digest section 7, items 6-10; DNV-RP-C205 (Morison, C_M, C_a);
+API RP 2SK (wind force); Newman, Marine Hydrodynamics (1977), section 4.13 (disc added mass)
+and section 6.16 (hydrostatic restoring coefficients).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+
+from .case import Table
+from .dae import Block, sym
+from .environment import (G, RHO_AIR, RHO_WATER, mean_drift_force, npd_mean_speed, read_flag,
+                          read_int)
+from .errors import CaseError, ModelError
+from .forcing import Forcing, ForcingGeometry, build_forcing
+from .units import FT, FT2, KIP
+
+__all__ = ["DOFS", "HullSpec", "HullModel", "MeanLoad", "hull_forcing", "rotation"]
+
+DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+_UNITS = {"surge": "m", "sway": "m", "heave": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
+_DRAG_EPS = 1e-3   # [m/s] regularises |u| at u = 0 in the quadratic drag
+
+
+@dataclass(frozen=True)
+class HullSpec:
+    """Spar hull properties (SI). Defaults are the paper case (Table 2, digest section 7).
+
+    Attributes
+    ----------
+    displacement
+        Weight of the displaced water [N] (300,000 kips).
+    diameter, draft, hull_length
+        Hull diameter [m], actual draft [m] (570 ft) and length [m] (615 ft; informative).
+    equivalent_draft
+        Draft of the equivalent cylinder [m]; ``None``: ``V / (pi D^2 / 4)`` = 265 ft.
+    water_density, air_density
+        [kg/m^3] (1025, 1.225).
+    added_mass_coefficient, drag_coefficient, inertia_coefficient
+        ``C_a`` (1.0), ``C_d`` (1.0, unstraked), ``C_M`` (2.0 = 1 + C_a) [-].
+    heave_added_mass
+        [kg]; ``None``: ``(4/3) rho R^3``, one face of a thin disc ((8/3) rho R^3 for both).
+    KG
+        Centre of gravity above the keel of the equivalent cylinder [m] (100 ft: 32.6 ft
+        below the centre of buoyancy, GM = 37.9 ft; judgement, the paper gives none).
+    roll_gyradius, pitch_gyradius, yaw_gyradius
+        Radii of gyration about G [m]; ``None``: a uniform solid cylinder of the equivalent
+        draft (``sqrt(T^2/12 + R^2/4)``, ``R / sqrt 2``).
+    wind_area, wind_centroid, wind_shape_coefficient
+        Projected area [m^2] (30,000 ft^2), centroid above MWL [m] (150 ft), ``C_s`` (1.0).
+    n_strips
+        Morison strips over the equivalent draft (16).
+    heave_excitation
+        Froude-Krylov keel pressure at ``keel_pressure_depth`` on the area ``pi R^2``.
+    keel_pressure_depth
+        [m]; ``None``: the actual draft (570 ft), where the real spar's keel is.
+    wind_load_factor, current_load_factor
+        Calibration factors on the wind and on the drag (current) load [-] (1.0); block
+        parameters ``<name>.wind_factor``, ``<name>.current_factor``.
+    linear_damping
+        Linear damping per DOF [N s/m or N m s/rad] (all 0).
+    damping_ratio
+        Additional linear damping per DOF as a fraction of the critical damping
+        ``2 sqrt(K_ii M_ii)`` of the free-floating hydrostatic mode [-]; only DOFs with
+        hydrostatic stiffness (heave, roll, pitch) can use it. Default 0.05 for heave, roll
+        and pitch (heave plates and viscous damping of truss spars; judgement), 0 otherwise:
+        without it the 19 s heave resonance, which the Morison model does not damp, grows.
+    """
+
+    displacement: float = 300_000.0 * KIP
+    diameter: float = 150.0 * FT
+    draft: float = 570.0 * FT
+    hull_length: float = 615.0 * FT
+    equivalent_draft: float | None = None
+    water_density: float = RHO_WATER
+    air_density: float = RHO_AIR
+    added_mass_coefficient: float = 1.0
+    drag_coefficient: float = 1.0
+    inertia_coefficient: float = 2.0
+    heave_added_mass: float | None = None
+    KG: float = 100.0 * FT
+    roll_gyradius: float | None = None
+    pitch_gyradius: float | None = None
+    yaw_gyradius: float | None = None
+    wind_area: float = 30_000.0 * FT2
+    wind_centroid: float = 150.0 * FT
+    wind_shape_coefficient: float = 1.0
+    n_strips: int = 16
+    heave_excitation: bool = True
+    keel_pressure_depth: float | None = None
+    wind_load_factor: float = 1.0
+    current_load_factor: float = 1.0
+    linear_damping: tuple = (0.0,) * 6
+    damping_ratio: tuple = (0.0, 0.0, 0.05, 0.05, 0.05, 0.0)
+
+    def __post_init__(self):
+        for name in ("displacement", "diameter", "draft", "water_density", "air_density",
+                     "KG", "wind_centroid"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > 0):
+                raise CaseError(f"hull.{name} must be positive, got {v!r}")
+        for name in ("added_mass_coefficient", "drag_coefficient", "inertia_coefficient",
+                     "wind_area", "wind_shape_coefficient", "wind_load_factor",
+                     "current_load_factor"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v >= 0):
+                raise CaseError(f"hull.{name} must not be negative, got {v!r}")
+        for name in ("equivalent_draft", "heave_added_mass", "roll_gyradius", "pitch_gyradius",
+                     "yaw_gyradius", "keel_pressure_depth"):
+            v = getattr(self, name)
+            if v is not None and not (math.isfinite(v) and v > 0):
+                raise CaseError(f"hull.{name} must be positive, got {v!r}")
+        if self.n_strips < 1:
+            raise CaseError(f"hull.n_strips must be >= 1, got {self.n_strips!r}")
+        if len(self.linear_damping) != 6 or any(d < 0 for d in self.linear_damping):
+            raise CaseError(f"hull.linear_damping must be 6 values >= 0, got {self.linear_damping!r}")
+        if len(self.damping_ratio) != 6 or any(d < 0 for d in self.damping_ratio) or \
+                any(self.damping_ratio[i] > 0 for i in (0, 1, 5)):
+            raise CaseError(f"hull.damping_ratio must be 6 values >= 0, zero for surge, sway and "
+                            f"yaw (no hydrostatic stiffness), got {self.damping_ratio!r}")
+        if self.KG >= self.T:
+            raise CaseError(f"hull.KG = {self.KG:g} m must lie below the waterline "
+                            f"(equivalent draft {self.T:g} m)")
+
+    # -- derived geometry ------------------------------------------------------------------
+    @property
+    def radius(self) -> float:
+        """[m]"""
+        return 0.5 * self.diameter
+
+    @property
+    def waterplane_area(self) -> float:
+        """``A_wp = pi D^2/4`` [m^2]."""
+        return math.pi * self.radius**2
+
+    @property
+    def volume(self) -> float:
+        """Displaced volume ``V = displacement / (rho g)`` [m^3]."""
+        return self.displacement / (self.water_density * G)
+
+    @property
+    def T(self) -> float:
+        """Equivalent-cylinder draft [m]."""
+        return self.equivalent_draft or self.volume / self.waterplane_area
+
+    def mass(self, mooring_vertical_pretension: float = 0.0) -> float:
+        """Structural mass [kg] from ``m g + V_moor = rho g V`` (weight + mooring pull = buoyancy)."""
+        m = (self.displacement - mooring_vertical_pretension) / G
+        if m <= 0:
+            raise ModelError(f"mooring vertical pretension {mooring_vertical_pretension:g} N "
+                             f"exceeds the displacement {self.displacement:g} N")
+        return m
+
+    def strips(self) -> tuple[np.ndarray, np.ndarray]:
+        """Strip-centre elevations ``z_j`` [m] (< 0) and heights ``dz_j`` [m] over the draft."""
+        dz = self.T / self.n_strips
+        return -(np.arange(self.n_strips) + 0.5) * dz, np.full(self.n_strips, dz)
+
+    def forcing_geometry(self) -> ForcingGeometry:
+        """Strips, wind centroid, drift radius and keel face for :func:`symmoor.forcing.build_forcing`."""
+        z, dz = self.strips()
+        m = self.water_density * self.inertia_coefficient * self.waterplane_area * dz
+        keel = (self.keel_pressure_depth or self.draft) if self.heave_excitation else None
+        return ForcingGeometry(tuple(z), tuple(m), self.wind_centroid, self.radius, keel,
+                               self.waterplane_area, self.water_density)
+
+    @classmethod
+    def from_table(cls, t: Table) -> HullSpec:
+        """Read the case's ``[hull]`` section (SI :class:`~symmoor.case.Table`).
+
+        Keys: ``displacement_kips``, ``diameter_ft``, ``draft_ft``, ``hull_length_ft``,
+        ``equivalent_draft_ft``, ``water_density``, ``air_density`` [kg/m^3],
+        ``added_mass_coefficient``, ``drag_coefficient``, ``inertia_coefficient``,
+        ``heave_added_mass_kg``, ``KG_ft``, ``roll_gyradius_ft``, ``pitch_gyradius_ft``,
+        ``yaw_gyradius_ft``, ``wind_area_ft2``, ``wind_centroid_ft``,
+        ``wind_shape_coefficient``, ``n_strips``, ``heave_excitation``,
+        ``keel_pressure_depth_ft``, ``wind_load_factor``, ``current_load_factor`` and a
+        sub-table ``[hull.linear_damping]`` with ``surge .. yaw`` in SI and a sub-table
+        ``[hull.damping_ratio]`` with ``heave``, ``roll``, ``pitch`` [-].
+        """
+        d = cls()
+        kw: dict = {}
+        for key in ("displacement", "diameter", "draft", "hull_length", "water_density",
+                    "air_density", "KG", "wind_centroid"):
+            kw[key] = t.number(key, getattr(d, key), positive=True)
+        for key in ("added_mass_coefficient", "drag_coefficient", "inertia_coefficient",
+                    "wind_area", "wind_shape_coefficient", "wind_load_factor",
+                    "current_load_factor"):
+            kw[key] = t.number(key, getattr(d, key), nonnegative=True)
+        for key in ("equivalent_draft", "heave_added_mass", "roll_gyradius", "pitch_gyradius",
+                    "yaw_gyradius", "keel_pressure_depth"):
+            if key in t:
+                kw[key] = t.number(key, positive=True)
+        kw["n_strips"] = read_int(t, "n_strips", d.n_strips)
+        kw["heave_excitation"] = read_flag(t, "heave_excitation", d.heave_excitation)
+        damp = t.table("linear_damping", optional=True)
+        kw["linear_damping"] = tuple(damp.number(k, 0.0, nonnegative=True) for k in DOFS)
+        ratio = t.table("damping_ratio", optional=True)
+        kw["damping_ratio"] = tuple(ratio.number(k, d.damping_ratio[i], nonnegative=True)
+                                    if k in ("heave", "roll", "pitch") else 0.0
+                                    for i, k in enumerate(DOFS))
+        return cls(**kw)
+
+
+def rotation(roll, pitch, yaw):
+    """``R = Rz(yaw) Ry(pitch) Rx(roll)`` (body to global) as a 3x3 CasADi expression."""
+    cr, sr, cp, sp, cy, sy = (ca.cos(roll), ca.sin(roll), ca.cos(pitch), ca.sin(pitch),
+                              ca.cos(yaw), ca.sin(yaw))
+    return ca.vertcat(
+        ca.horzcat(cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr),
+        ca.horzcat(sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr),
+        ca.horzcat(-sp, cp * sr, cp * cr))
+
+
+@dataclass(frozen=True)
+class MeanLoad:
+    """A-priori mean environmental load, each a 6-vector ``[Fx, Fy, Fz, Mx, My, Mz]`` about O [N, N m]."""
+
+    wind: np.ndarray
+    current: np.ndarray
+    drift: np.ndarray
+
+    @property
+    def total(self) -> np.ndarray:
+        """Sum of the three [N, N m]."""
+        return self.wind + self.current + self.drift
+
+
+def _load6(fx, fy, z: float = 0.0, fz=0.0):
+    """Generalised force of a horizontal force (fx, fy) at elevation z on the vertical axis."""
+    return [fx, fy, fz, -z * fy, z * fx, 0.0]
+
+
+def hull_forcing(spec: HullSpec, env, duration: float, *, name: str = "env",
+                 seed: int | None = None) -> Forcing:
+    """:func:`symmoor.forcing.build_forcing` with this hull's strips, wind centroid and radius."""
+    return build_forcing(env, spec.forcing_geometry(), duration, name=name, seed=seed)
+
+
+@dataclass(frozen=True)
+class HullModel:
+    """The symbolic hull: pose and velocity symbols, kinematics, loads and the ODE block.
+
+    Parameters
+    ----------
+    spec
+        Hull properties.
+    forcing
+        Tabulated excitation built for this hull (:func:`hull_forcing`).
+    dofs
+        Free DOFs (a subset of :data:`DOFS`); the others are removed, their values 0.
+    mooring_vertical_pretension
+        Total downward vertical pull of the mooring at zero offset [N], so that weight plus it
+        equals buoyancy.
+    name
+        Block name (``"hull"``): states ``hull.surge``, ``hull.surge_vel``, ...
+    """
+
+    spec: HullSpec
+    forcing: Forcing
+    dofs: Sequence[str] = DOFS
+    mooring_vertical_pretension: float = 0.0
+    name: str = "hull"
+    _sym: dict = field(init=False, repr=False, default_factory=dict)
+
+    def __post_init__(self):
+        dofs = tuple(self.dofs)
+        bad = [d for d in dofs if d not in DOFS]
+        if bad or not dofs or len(set(dofs)) != len(dofs):
+            raise ModelError(f"dofs must be distinct names among {DOFS}, got {dofs!r}")
+        object.__setattr__(self, "dofs", tuple(d for d in DOFS if d in dofs))
+        if not math.isfinite(self.mooring_vertical_pretension) or self.mooring_vertical_pretension < 0:
+            raise ModelError(f"mooring_vertical_pretension must be >= 0 [N], got "
+                             f"{self.mooring_vertical_pretension!r}")
+        self.spec.mass(self.mooring_vertical_pretension)
+        s = self._sym
+        for d in self.dofs:
+            s[d] = sym(self.name, d)
+            s[d + "_vel"] = sym(self.name, d + "_vel")
+        s["wind_factor"] = sym(self.name, "wind_factor")
+        s["current_factor"] = sym(self.name, "current_factor")
+
+    # -- numeric properties -------------------------------------------------------------------
+    @property
+    def mass(self) -> float:
+        """Structural mass [kg]."""
+        return self.spec.mass(self.mooring_vertical_pretension)
+
+    @property
+    def z_G(self) -> float:
+        """Centre of gravity elevation [m] (< 0)."""
+        return self.spec.KG - self.spec.T
+
+    def mass_matrix(self) -> np.ndarray:
+        """6x6 rigid-body plus added mass about O [kg, kg m, kg m^2] (all DOFs)."""
+        sp, m, zg = self.spec, self.mass, self.z_G
+        T, R = sp.T, sp.radius
+        r_pitch = sp.pitch_gyradius or math.sqrt(T**2 / 12 + R**2 / 4)
+        r_roll = sp.roll_gyradius or math.sqrt(T**2 / 12 + R**2 / 4)
+        r_yaw = sp.yaw_gyradius or R / math.sqrt(2.0)
+        M = np.diag([m, m, m, m * (r_roll**2 + zg**2), m * (r_pitch**2 + zg**2), m * r_yaw**2])
+        M[0, 4] = M[4, 0] = m * zg
+        M[1, 3] = M[3, 1] = -m * zg
+        z, dz = sp.strips()
+        a = sp.water_density * sp.added_mass_coefficient * sp.waterplane_area * dz
+        A = np.zeros((6, 6))
+        A[0, 0] = A[1, 1] = a.sum()
+        A[0, 4] = A[4, 0] = (a * z).sum()
+        A[1, 3] = A[3, 1] = -(a * z).sum()
+        A[3, 3] = A[4, 4] = (a * z**2).sum()
+        A[2, 2] = sp.heave_added_mass if sp.heave_added_mass is not None else \
+            4.0 / 3.0 * sp.water_density * R**3
+        return M + A
+
+    def hydrostatic_stiffness(self) -> np.ndarray:
+        """6x6 hydrostatic restoring about O [N/m, N m/rad]."""
+        sp = self.spec
+        rg = sp.water_density * G
+        I_wp = math.pi * sp.radius**4 / 4.0
+        c_rot = rg * I_wp + rg * sp.volume * (-0.5 * sp.T) - self.mass * G * self.z_G
+        return np.diag([0.0, 0.0, rg * sp.waterplane_area, c_rot, c_rot, 0.0])
+
+    def damping_matrix(self) -> np.ndarray:
+        """Diagonal linear damping [N s/m, N m s/rad]: ``linear_damping`` plus ``damping_ratio``
+        times ``2 sqrt(K_ii M_ii)``."""
+        M, K = self.mass_matrix(), self.hydrostatic_stiffness()
+        b = np.asarray(self.spec.linear_damping, float) + np.asarray(self.spec.damping_ratio) * \
+            2.0 * np.sqrt(np.diag(K) * np.diag(M))
+        return np.diag(b)
+
+    def natural_periods(self) -> dict[str, float]:
+        """Free-floating periods [s]: ``heave``, ``roll``/``pitch`` uncoupled and ``pitch_coupled``
+        (surge free: inertia ``M55 - M15^2/M11``)."""
+        M, K = self.mass_matrix(), self.hydrostatic_stiffness()
+        per = {d: 2 * math.pi * math.sqrt(M[i, i] / K[i, i]) for i, d in enumerate(DOFS) if K[i, i] > 0}
+        per["pitch_coupled"] = 2 * math.pi * math.sqrt((M[4, 4] - M[0, 4]**2 / M[0, 0]) / K[4, 4])
+        return per
+
+    def mean_load(self) -> MeanLoad:
+        """A-priori mean environmental load: mean wind ``U^2``, steady current drag, mean drift."""
+        sp, env = self.spec, self.forcing.env
+        U = float(npd_mean_speed(env.wind.U0, sp.wind_centroid)) if env.wind.U0 > 0 else 0.0
+        fw = 0.5 * sp.air_density * sp.wind_shape_coefficient * sp.wind_area * sp.wind_load_factor * U * U
+        bw = env.wind.heading
+        wind = np.array(_load6(fw * math.cos(bw), fw * math.sin(bw), sp.wind_centroid))
+        z, dz = sp.strips()
+        uc = env.current.speed_at(z)
+        f = 0.5 * sp.water_density * sp.drag_coefficient * sp.diameter * dz * uc**2 * sp.current_load_factor
+        bc = env.current.heading
+        cur = np.array(_load6(f.sum() * math.cos(bc), f.sum() * math.sin(bc)))
+        cur[3], cur[4] = -(z * f).sum() * math.sin(bc), (z * f).sum() * math.cos(bc)
+        fd = mean_drift_force(env, self.forcing.geometry.drift_radius, sp.water_density)
+        bd = env.waves.heading
+        drift = np.array(_load6(fd * math.cos(bd), fd * math.sin(bd)))
+        return MeanLoad(wind, cur, drift)
+
+    # -- symbols --------------------------------------------------------------------------------
+    def _vec(self, suffix: str) -> ca.MX:
+        return ca.vertcat(*[self._sym.get(d + suffix, ca.MX(0.0)) for d in DOFS])
+
+    @property
+    def pose(self) -> ca.MX:
+        """``[surge, sway, heave, roll, pitch, yaw]`` [m, rad]; frozen DOFs are constant 0."""
+        return self._vec("")
+
+    @property
+    def velocity(self) -> ca.MX:
+        """Time derivative of :attr:`pose` [m/s, rad/s] (small angles: angular velocity)."""
+        return self._vec("_vel")
+
+    def rotation(self) -> ca.MX:
+        """Body-to-global rotation ``Rz(yaw) Ry(pitch) Rx(roll)`` (3x3)."""
+        q = self.pose
+        return rotation(q[3], q[4], q[5])
+
+    def fairlead_position(self, r_body) -> ca.MX:
+        """Global position [m] of the body point ``r_body`` [m] (body axes, origin O): ``q + R r``."""
+        return self.pose[:3] + ca.mtimes(self.rotation(), ca.DM(np.asarray(r_body, float).reshape(3, 1)))
+
+    def point_load(self, r_body, force) -> ca.MX:
+        """Generalised force (6) about O of a global ``force`` [N] at the body point ``r_body``."""
+        arm = ca.mtimes(self.rotation(), ca.DM(np.asarray(r_body, float).reshape(3, 1)))
+        return ca.vertcat(force, ca.cross(arm, force))
+
+    def loads(self) -> dict[str, ca.MX]:
+        """Symbolic environmental loads (6-vectors about O): ``wave``, ``drag``, ``wind``, ``drift``,
+        ``hydrostatic``, ``damping``."""
+        sp, fo, env = self.spec, self.forcing, self.forcing.env
+        q, v, r = self.pose, self.velocity, fo.ramp
+        bw = env.waves.heading
+        cw, sw = math.cos(bw), math.sin(bw)
+        Fw, Mw = fo.channel("wave_force"), fo.channel("wave_moment")
+        Fz = fo.channel("wave_heave") if "wave_heave" in fo.channels else ca.MX(0.0)
+        wave = ca.vertcat(cw * Fw, sw * Fw, Fz, -sw * Mw, cw * Mw, 0.0)
+
+        bc = env.current.heading
+        z, dz = sp.strips()
+        uc = env.current.speed_at(z)
+        kd = 0.5 * sp.water_density * sp.drag_coefficient * sp.diameter * self._sym["current_factor"]
+        drag = ca.MX.zeros(6)
+        for j in range(len(z)):
+            uw = fo.strip_velocity(j)
+            ux = cw * uw + r * uc[j] * math.cos(bc) - (v[0] + v[4] * z[j])
+            uy = sw * uw + r * uc[j] * math.sin(bc) - (v[1] - v[3] * z[j])
+            mag = ca.sqrt(ux * ux + uy * uy + _DRAG_EPS**2) * kd * dz[j]
+            drag += ca.vertcat(*_load6(mag * ux, mag * uy, z[j]))
+
+        bwi = env.wind.heading
+        zc = sp.wind_centroid
+        U = float(npd_mean_speed(env.wind.U0, zc)) if env.wind.U0 > 0 else 0.0
+        Ut = r * U + fo.channel("gust")
+        wx = Ut * math.cos(bwi) - (v[0] + v[4] * zc)
+        wy = Ut * math.sin(bwi) - (v[1] - v[3] * zc)
+        kw = 0.5 * sp.air_density * sp.wind_shape_coefficient * sp.wind_area * self._sym["wind_factor"]
+        mag = kw * ca.sqrt(wx * wx + wy * wy + _DRAG_EPS**2)
+        wind = ca.vertcat(*_load6(mag * wx, mag * wy, zc))
+
+        fd = fo.drift_force
+        drift = ca.vertcat(*_load6(cw * fd, sw * fd))
+
+        hydro = -ca.mtimes(ca.DM(self.hydrostatic_stiffness()), q)
+        hydro[2] += sp.displacement - self.mass * G
+        damping = -ca.mtimes(ca.DM(self.damping_matrix()), v)
+        return {"wave": wave, "drag": drag, "wind": wind, "drift": drift, "hydrostatic": hydro,
+                "damping": damping}
+
+    def block(self, external_force6) -> Block:
+        """The hull Block: ``M q'' = hydrostatics + Morison + wind + drift + external_force6``.
+
+        Parameters
+        ----------
+        external_force6
+            Mooring generalised force ``[Fx, Fy, Fz, Mx, My, Mz]`` [N, N m] about O in global
+            axes, an MX expression (of :attr:`pose`, usually); ``None`` or 0 for none.
+
+        Returns
+        -------
+        Block
+            x: ``<dof>`` and ``<dof>_vel`` per free DOF. p: ``wind_factor``, ``current_factor``.
+            out: the six DOFs ``surge`` .. ``yaw`` [m, rad] and the loads ``wind_force_x/_y``,
+            ``wave_force_x/_y/_z``, ``drift_force_x/_y``, ``drag_force_x/_y`` [N] (drag: the
+            relative-velocity drag of current + waves on the strips).
+        """
+        ext = ca.MX.zeros(6) if external_force6 is None else ca.vertcat(external_force6)
+        if ext.shape != (6, 1):
+            raise ModelError(f"external_force6 must be a 6-vector, got shape {ext.shape}")
+        L = self.loads()
+        total = L["wave"] + L["drag"] + L["wind"] + L["drift"] + L["hydrostatic"] + L["damping"] + ext
+        free = [DOFS.index(d) for d in self.dofs]
+        Minv = np.linalg.inv(self.mass_matrix()[np.ix_(free, free)])
+        acc = ca.mtimes(ca.DM(Minv), ca.vertcat(*[total[i] for i in free]))
+        x, ode = {}, {}
+        for k, d in enumerate(self.dofs):
+            x[d], x[d + "_vel"] = self._sym[d], self._sym[d + "_vel"]
+            ode[d], ode[d + "_vel"] = self._sym[d + "_vel"], acc[k]
+        q = self.pose
+        out = {d: q[i] for i, d in enumerate(DOFS)}
+        for key, name in (("wind", "wind_force"), ("wave", "wave_force"), ("drift", "drift_force"),
+                          ("drag", "drag_force")):
+            out[name + "_x"], out[name + "_y"] = L[key][0], L[key][1]
+        out["wave_force_z"] = L["wave"][2]
+        units = {**{d: _UNITS[d] for d in DOFS}, **{d + "_vel": _UNITS[d] + "/s" for d in self.dofs},
+                 **{k: "N" for k in out if k not in DOFS}, "wind_factor": "-", "current_factor": "-"}
+        nominal = {**{d: 10.0 if _UNITS[d] == "m" else 0.05 for d in self.dofs},
+                   **{d + "_vel": 1.0 if _UNITS[d] == "m" else 0.01 for d in self.dofs}}
+        values = {**{k: 0.0 for k in x}, "wind_factor": self.spec.wind_load_factor,
+                  "current_factor": self.spec.current_load_factor}
+        return Block(self.name, x=x, ode=ode,
+                     p={"wind_factor": self._sym["wind_factor"],
+                        "current_factor": self._sym["current_factor"]},
+                     out=out, nominal=nominal, units=units, values=values)
