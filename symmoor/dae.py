@@ -168,7 +168,12 @@ class Dae:
         """Fresh vector symbols ``x, z, p, u, t`` and the expressions ``ode, alg, out`` of ``f``."""
         s = {k: ca.MX.sym(k, self.size(k)) for k in KINDS}
         s["t"] = ca.MX.sym("t")
-        s["ode"], s["alg"], s["out"] = self.f(s["x"], s["z"], s["p"], s["u"], s["t"])
+        # inlined (always_inline=True): through a call node, derivatives of the graph also
+        # handle a Jacobian block w.r.t. every parameter entry; a table parameter read at a
+        # symbolic index (forcing look-ups) is structurally dense, which made the JIT-compiled
+        # IDAS Jacobian of the spar 1,000x slower (1.5 ms vs 1.6 us per call at 330k entries)
+        s["ode"], s["alg"], s["out"] = self.f.call([s["x"], s["z"], s["p"], s["u"], s["t"]],
+                                                   True, False)
         return s
 
     def integrator_dict(self) -> dict[str, ca.MX]:
