@@ -34,9 +34,9 @@ def small_geometry() -> ForcingGeometry:
 
 
 def lookup_function(f, key):
+    """Function (t, table of ``key``) -> channel value, and the build seed's table."""
     blk = f.block()
-    return ca.Function("c", [time(), ca.vertcat(*blk.p.values())], [f.channel(key)]), \
-        np.concatenate([blk.values[k] for k in blk.p])
+    return ca.Function("c", [time(), blk.p[key]], [f.channel(key)]), blk.values[key]
 
 
 def test_jonswap_closed_forms():
@@ -165,8 +165,7 @@ def test_hermite_lookup_fourth_order():
 def test_forcing_seed_changes_only_parameters():
     f = build_forcing(paper_env(), small_geometry(), 100.0, seed=2)
     F, _ = lookup_function(f, "gust")
-    vals = f.values(9)
-    p9 = np.concatenate([vals[f"env.{k}"] for k in f.channels])
+    p9 = f.values(9)["env.gust"]
     _, wind9 = f.components(9)
     t = np.array([3.1, 47.3])
     assert np.asarray(F.map(2)(t[None, :], p9)).ravel() == pytest.approx(wind9.gust(t), abs=5e-3)
