@@ -48,7 +48,7 @@ def timed(fn):
 
 def main(quick: bool = False) -> dict:
     duration = 1800.0 if quick else 10800.0
-    case = read_toml(Path(__file__).resolve().parents[1] / "symmoor/cases/kim2010_hull_env.toml")
+    case = read_toml(Path(__file__).resolve().parents[1] / "symmoor/cases/kim2010_spar.toml")
     hull = HullSpec.from_table(case.table("hull"))
     env = EnvironmentSpec.from_table(case.table("environment"))
     fo, build_s = timed(lambda: hull_forcing(hull, env, duration))

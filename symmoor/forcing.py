@@ -186,6 +186,40 @@ class Forcing:
     symbols: dict = field(repr=False)
     _default: dict = field(repr=False)
     _basis: _Basis = field(repr=False)
+    n_window: int | None = None
+    t_window: ca.MX | None = field(default=None, repr=False)
+
+    @property
+    def window(self) -> float | None:
+        """Length of the table window the graph holds [s] (``None``: the whole run)."""
+        return None if self.n_window is None else self.n_window * self.dt
+
+    def window_values(self, tables: dict[str, np.ndarray], t0: float, t1: float) -> dict[str, np.ndarray]:
+        """Parameter values of the window that covers ``[t0, t1]`` [s].
+
+        ``tables`` are full interleaved tables (:meth:`values`); the window starts at the
+        grid point at or before ``t0``. Raises ``ValueError`` when ``[t0, t1]`` does not fit.
+        """
+        if self.n_window is None:
+            return tables
+        k0 = int(math.floor(t0 / self.dt + 1e-9))
+        if t1 > (k0 + self.n_window) * self.dt + 1e-9:
+            raise ValueError(f"interval [{t0:g}, {t1:g}] s does not fit the forcing window of "
+                             f"{self.window:g} s starting at {k0 * self.dt:g} s")
+        m = 2 * (self.n_window + 1)
+        out = {}
+        for q, full in tables.items():
+            w = full[2 * k0: 2 * k0 + m]
+            if len(w) < m:             # past the end of the realisation: hold the last point
+                w = np.concatenate([w, np.tile(full[-2:], (m - len(w)) // 2)])
+            out[q] = w
+        out[f"{self.name}.t_window"] = np.array([k0 * self.dt])
+        return out
+
+    def windows(self, seed: int | None = None):
+        """Callable ``(t0, t1) -> parameter values`` for :func:`symmoor.simulate` (``windows=``)."""
+        full = self.values(seed)
+        return lambda t0, t1: self.window_values(full, t0, t1)
 
     # -- numbers ------------------------------------------------------------------------------
     def components(self, seed: int | None = None) -> tuple[WaveComponents, WindComponents]:
@@ -221,7 +255,10 @@ class Forcing:
         return {q: out[q] for q in self.channels}
 
     def values(self, seed: int | None = None) -> dict[str, np.ndarray]:
-        """``{qualified parameter name: interleaved table}`` for ``seed``, to pass as ``p``."""
+        """``{qualified parameter name: interleaved table}`` of the whole run for ``seed``.
+
+        Without a window these are the parameter values to pass as ``p``; with a window pass
+        :meth:`windows` to :func:`symmoor.simulate` instead."""
         return {f"{self.name}.{q}": interleave(*v) for q, v in self.tables(seed).items()}
 
     # -- symbols ------------------------------------------------------------------------------
@@ -239,7 +276,8 @@ class Forcing:
         if key not in self.symbols:
             raise ModelError(f"forcing {self.name!r} has no channel {key!r}; "
                              f"known: {', '.join(self.channels)}")
-        v = hermite_lookup(time(), self.symbols[key], self.dt, self.n, self._basis)
+        n = self.n if self.n_window is None else self.n_window
+        v = hermite_lookup(time(), self.symbols[key], self.dt, n, self._basis)
         return v * self.ramp if ramped else v
 
     def strip_velocity(self, j: int) -> ca.MX:
@@ -263,15 +301,28 @@ class Forcing:
                              f"pass name= to build_forcing")
         units = {"eta": "m", "wave_force": "N", "wave_moment": "N*m", "wave_heave": "N",
                  "gust": "m/s", "drift_p": "N^0.5", "drift_q": "N^0.5"}
-        return Block(self.name, p=dict(self.symbols),
+        values = {q: interleave(*v) for q, v in self._default.items()}
+        p = dict(self.symbols)
+        if self.n_window is not None:
+            full = {f"{self.name}.{q}": v for q, v in values.items()}
+            values = {k.split(".", 1)[1]: v for k, v in self.window_values(full, 0.0, 0.0).items()}
+            p["t_window"] = self.t_window
+            units["t_window"] = "s"
+        return Block(self.name, p=p,
                      out={"eta": self.channel("eta"), "gust": self.channel("gust")},
-                     units={**{q: units.get(q, "m/s") for q in self.channels}, "eta": "m", "gust": "m/s"},
-                     values={q: interleave(*v) for q, v in self._default.items()})
+                     units={**{q: units.get(q, "m/s") for q in self.channels}, "eta": "m",
+                            "gust": "m/s", **({"t_window": "s"} if self.n_window is not None else {})},
+                     values=values)
 
 
 def build_forcing(env: EnvironmentSpec, geometry: ForcingGeometry, duration: float, *,
-                  name: str = "env", seed: int | None = None) -> Forcing:
+                  name: str = "env", seed: int | None = None, window: float | None = None) -> Forcing:
     """Tabulate the realisation of ``seed`` (default ``env.seed``) over ``[0, duration]`` [s].
+
+    With ``window`` [s] the graph holds only a window of the tables (its start time is the
+    parameter ``<name>.t_window``) and :meth:`Forcing.windows` feeds the window of each
+    integration chunk: the parameter vector then no longer grows with the run's duration,
+    which keeps the IDAS Jacobian (whose cost grows with the parameter count) cheap.
 
     The table step is ``env.table_step`` (0.25 s default; Hermite error ``~(omega dt)^4/384``
     relative, 4e-4 at 2.5 rad/s). The parameter sizes, hence the model structure, depend on
@@ -285,9 +336,14 @@ def build_forcing(env: EnvironmentSpec, geometry: ForcingGeometry, duration: flo
     if geometry.keel_depth is not None:
         chans.append("wave_heave")
     chans += [f"u{j}" for j in range(len(geometry.strip_z))] + ["gust", "drift_p", "drift_q"]
-    symbols = {q: sym(name, q, 2 * (n + 1)) for q in chans}
+    n_w = None if window is None else int(math.ceil(window / dt))
+    if n_w is not None and n_w < 1:
+        raise ValueError(f"window must be positive [s], got {window!r}")
+    symbols = {q: sym(name, q, 2 * ((n if n_w is None else n_w) + 1)) for q in chans}
     seed = env.seed if seed is None else int(seed)
+    t_w = None if n_w is None else sym(name, "t_window")
+    t_local = time() if n_w is None else time() - t_w
     f = Forcing(env, geometry, float(duration), name, seed, dt, n, tuple(chans), symbols, {},
-                _basis(time(), dt, n))
+                _basis(t_local, dt, n if n_w is None else n_w), n_w, t_w)
     object.__setattr__(f, "_default", f.tables(seed))
     return f

@@ -263,9 +263,10 @@ def _load6(fx, fy, z: float = 0.0, fz=0.0):
 
 
 def hull_forcing(spec: HullSpec, env, duration: float, *, name: str = "env",
-                 seed: int | None = None) -> Forcing:
+                 seed: int | None = None, window: float | None = None) -> Forcing:
     """:func:`symmoor.forcing.build_forcing` with this hull's strips, wind centroid and radius."""
-    return build_forcing(env, spec.forcing_geometry(), duration, name=name, seed=seed)
+    return build_forcing(env, spec.forcing_geometry(), duration, name=name, seed=seed,
+                         window=window)
 
 
 @dataclass(frozen=True)

@@ -27,7 +27,10 @@ __all__ = ["spar_model", "SparParts", "build_parts", "mean_offset", "FORCING_MAR
 
 #: the environment tables run this long past the end of a run [s]: IDAS may step past its
 #: last output time and interpolate back
-FORCING_MARGIN = 120.0
+FORCING_MARGIN = 10.0
+#: time span of one integrator call [s]; the graph holds a forcing window of this span plus
+#: FORCING_MARGIN, so that its parameter vector does not grow with the run's duration
+CHUNK_SPAN = 25.0
 
 
 @dataclass(frozen=True)
@@ -49,11 +52,17 @@ class SparParts:
         return float(sum(t.forces(*self.case.mooring.span(t.line))[1] for t in self.tables))
 
 
-def build_parts(case: Case, duration: float | None = None) -> SparParts:
-    """Tables and the environment realisation (of the case's seed) for runs up to ``duration`` [s]."""
+def build_parts(case: Case, duration: float | None = None, *,
+                window: float | None = CHUNK_SPAN + FORCING_MARGIN) -> SparParts:
+    """Tables and the environment realisation (of the case's seed) for runs up to ``duration`` [s].
+
+    ``window`` [s]: the forcing window the graph holds (``None``: the whole run's tables as
+    parameters, simple but slow for long runs); runs then pass ``parts.forcing.windows(seed)``
+    to :func:`symmoor.simulate` with chunks no longer than ``window - FORCING_MARGIN``.
+    """
     duration = float(case.run.duration if duration is None else duration)
     tables = build_tables(case.mooring)
-    forcing = hull_forcing(case.hull, case.environment, duration + FORCING_MARGIN)
+    forcing = hull_forcing(case.hull, case.environment, duration + FORCING_MARGIN, window=window)
     return SparParts(case, tables, forcing, duration)
 
 

@@ -37,7 +37,7 @@ __all__ = ["LineSpec", "MooringSpec", "rotation_matrix", "fairlead_position", "r
            "line_force_block", "LINE_MODELS", "DOF"]
 
 #: embedded mooring fragment of the paper case (OMAE2010-20040)
-KIM2010_MOORING = "kim2010_mooring.toml"
+KIM2010_MOORING = "kim2010_spar.toml"  # the mooring section of the embedded paper case
 DOF = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 
 

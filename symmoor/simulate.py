@@ -197,11 +197,57 @@ def _chunk_integrator(dae: Dae, rel_grid: np.ndarray, u_mode: str, opts: Mapping
     return F
 
 
+_OUT_CHUNK = 128
+
+
+def _output_map(dae: Dae, jit_opts: Mapping | None = None) -> ca.Function:
+    """``out`` over a chunk of times with one shared parameter vector (not replicated)."""
+    key = ("out", id(dae), repr(sorted((jit_opts or {}).items())))
+    hit = _CACHE.get(key)
+    if hit is not None and hit[0] is dae:
+        return hit[1]
+    s = dae.symbols()
+    g = ca.Function("out", [s["x"], s["z"], s["p"], s["u"], s["t"]], [s["out"]])
+    gm = g.map("out_map", "serial", _OUT_CHUNK, [2], [])
+    if jit_opts:
+        X, Zs, P, Us, T = (ca.MX.sym(n, *sh) for n, sh in
+                           (("x", (dae.size("x"), _OUT_CHUNK)), ("z", (dae.size("z"), _OUT_CHUNK)),
+                            ("p", (dae.size("p"), 1)), ("u", (dae.size("u"), _OUT_CHUNK)),
+                            ("t", (1, _OUT_CHUNK))))
+        gm = ca.Function("out_map_jit", [X, Zs, P, Us, T], [gm(X, Zs, P, Us, T)], dict(jit_opts))
+    _CACHE[key] = (dae, gm)
+    return gm
+
+
+def evaluate_outputs(dae: Dae, X: np.ndarray, Z: np.ndarray, p: np.ndarray, U: np.ndarray,
+                     t: np.ndarray, jit_opts: Mapping | None = None) -> np.ndarray:
+    """Outputs ``(n, nout)`` at the rows of states ``X``, ``Z``, inputs ``U`` and times ``t``,
+    with one parameter vector ``p`` (passed once per chunk of times, never replicated)."""
+    n = len(t)
+    if n == 0 or dae.size("out") == 0:
+        return np.zeros((n, dae.size("out")))
+    gm = _output_map(dae, jit_opts)
+    pad = (-n) % _OUT_CHUNK
+
+    def padded(A, width):
+        A = np.asarray(A, float).reshape(n, width)
+        return np.vstack([A, np.repeat(A[-1:], pad, axis=0)]) if pad else A
+
+    Xp, Zp, Up = padded(X, dae.size("x")), padded(Z, dae.size("z")), padded(U, dae.size("u"))
+    tp = padded(t, 1)
+    res = []
+    for j in range(0, n + pad, _OUT_CHUNK):
+        sl = slice(j, j + _OUT_CHUNK)
+        res.append(np.asarray(gm(Xp[sl].T, Zp[sl].T, p, Up[sl].T, tp[sl].T)).T)
+    return np.vstack(res)[:n]
+
+
 def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = None,
              p: Mapping | np.ndarray | None = None, u=None, u_mode: str = "hold",
              switches: Sequence[Switch] = (), rtol: float = 1e-8, atol: float = 1e-8,
              z0=None, options: Mapping | None = None, chunk_steps: int = 400,
-             progress: Callable[[float], None] | None = None) -> SimResult:
+             progress: Callable[[float], None] | None = None,
+             windows: Callable[[float, float], Mapping[str, np.ndarray]] | None = None) -> SimResult:
     """Integrate ``dae`` with IDAS from ``t[0]`` and return states and outputs at every ``t``.
 
     Parameters
@@ -232,6 +278,10 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
         integrator (one build, one compile) serves every chunk of full length.
     progress
         Called with the time reached [s] after every chunk.
+    windows
+        ``(t0, t1) -> {parameter name: value}`` applied for each chunk ``[t0, t1]``: time
+        windows of tabulated forcing (:meth:`symmoor.forcing.Forcing.windows`), so that the
+        graph holds a short window instead of the whole run's tables.
 
     Raises
     ------
@@ -271,11 +321,24 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
     jumps = t[1:-1][np.any(U[1:-1] != U[:-2], axis=1)] if (nz and nu and u_mode == "hold") \
         else np.zeros(0)
     bounds = [float(b) for b in np.union1d(np.r_[t[0], [s.t for s in sw], jumps], [t[-1]])]
-    X = [xv]
-    Z = [consistent_z(dae, xv, pv, U[0], t[0], z0)]
+    def with_window(pvec, t0, t1):
+        if windows is None:
+            return pvec
+        pw = pvec.copy()
+        for name, val in windows(t0, t1).items():
+            pw[dae.index("p", name)] = val
+        return pw
+
+    n_t = len(t)
+    X = np.zeros((n_t, dae.size("x")))
+    Z = np.zeros((n_t, nz))
+    out = np.zeros((n_t, dae.size("out")))
+    X[0] = xv
+    Z[0] = consistent_z(dae, xv, with_window(pv, t[0], t[min(chunk_steps, n_t - 1)]), U[0], t[0], z0)
     stats: dict = {}
     p_start = pv.copy()
     wall = 0.0
+    jit_opts = {k: opts[k] for k in ("jit", "compiler", "jit_options") if k in opts}
     for k in range(len(bounds) - 1):
         i0 = int(np.searchsorted(t, bounds[k]))
         i1 = int(np.searchsorted(t, bounds[k + 1]))
@@ -283,10 +346,12 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
             if bounds[k] in by_time:
                 for name, val in by_time[bounds[k]].values.items():
                     pv[dae.index("p", name)] = val
-            Z[-1] = consistent_z(dae, X[-1], pv, U[i0], t[i0], Z[-1])
+            Z[i0] = consistent_z(dae, X[i0], with_window(pv, t[i0], t[min(i0 + chunk_steps, i1)]),
+                                 U[i0], t[i0], Z[i0])
         for j0 in range(i0, i1, chunk_steps):
             j1 = min(j0 + chunk_steps, i1)
             grid = t[j0:j1 + 1]
+            pc = with_window(pv, grid[0], grid[-1])
             F = _chunk_integrator(dae, grid - grid[0], u_mode, opts)
             Uk = U[j0:j1]
             if u_mode == "linear":
@@ -295,7 +360,7 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
             tic = _time.perf_counter()
             with _c_stderr() as captured:
                 try:
-                    res, err = F(x0=X[-1], z0=Z[-1], p=np.r_[pv, grid[0]],
+                    res, err = F(x0=X[j0], z0=Z[j0], p=np.r_[pc, grid[0]],
                                  u=Uk.T if Uk.size else ca.DM(Uk.shape[1], len(grid) - 1)), None
                 except RuntimeError as e:
                     res, err = None, e
@@ -314,24 +379,16 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
             for key, v in F.stats().items():
                 if isinstance(v, (int, float)) and not isinstance(v, bool):
                     stats[key] = stats.get(key, 0) + v
-            X.extend(list(np.asarray(res["xf"]).T))
-            Z.extend(list(np.asarray(res["zf"]).T) if dae.size("z") else [np.zeros(0)] * (len(grid) - 1))
+            X[j0 + 1:j1 + 1] = np.asarray(res["xf"]).T
+            if nz:
+                Z[j0 + 1:j1 + 1] = np.asarray(res["zf"]).T
+            if nz and nu and u_mode == "hold" and j1 == n_t - 1 and np.any(U[-1] != U[-2]):
+                # the last sample's input only enters the outputs: make z consistent with it too
+                Z[-1] = consistent_z(dae, X[-1], pc, U[-1], t[-1], Z[-1])
+            # outputs of this chunk with the parameters in force (a switch at t[j0] included)
+            sl = slice(j0, j1 + 1)
+            out[sl] = evaluate_outputs(dae, X[sl], Z[sl], pc, U[sl], t[sl], jit_opts)
             if progress is not None:
                 progress(float(grid[-1]))
 
-    X = np.asarray(X)
-    Z = np.asarray(Z).reshape(len(t), -1)
-    if nz and nu and u_mode == "hold" and np.any(U[-1] != U[-2]):
-        # the last sample's input only enters the outputs: make z consistent with it too
-        Z[-1] = consistent_z(dae, X[-1], pv, U[-1], t[-1], Z[-1])
-    # outputs use the parameters in force at each time
-    P = np.tile(p_start, (len(t), 1))
-    pk = p_start.copy()
-    for s in sw:
-        for name, val in s.values.items():
-            pk[dae.index("p", name)] = val
-        P[t >= s.t] = pk
-    fmap = dae.f.map(len(t))
-    _, _, out = fmap(X.T, Z.T, P.T, U.T if nu else ca.DM(0, len(t)), t[None, :])
-    out = np.asarray(out).T if dae.size("out") else np.zeros((len(t), 0))
     return SimResult(t=t, x=X, z=Z, out=out, p=p_start, dae=dae, stats=stats, wall_s=wall)

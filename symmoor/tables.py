@@ -72,6 +72,10 @@ def _key(segments, cb, r, h) -> str:
     return hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()[:24]
 
 
+#: interpolants by table key, shared by identical lines
+_INTERPOLANTS: dict[str, ca.Function] = {}
+
+
 @dataclass(frozen=True)
 class LineTable:
     """Quasi-static fairlead force of one line over a grid of ``(r, h)``.
@@ -103,10 +107,20 @@ class LineTable:
 
     @cached_property
     def interpolant(self) -> ca.Function:
-        """``ca.Function`` ``[r; h]`` (2) -> ``[H; V]`` (2) [N], cubic B-spline."""
+        """``ca.Function`` ``[r; h]`` (2) -> ``[H; V]`` (2) [N], cubic B-spline.
+
+        Tables with the same key (identical segments and grid) share one Function, so a
+        model of identical lines holds (and compiles) one spline, not one per line.
+        """
+        hit = _INTERPOLANTS.get(self.key) if self.key else None
+        if hit is not None:
+            return hit
         data = np.stack([self.H, self.V])          # (2, nr, nh); outputs vary fastest
-        return ca.interpolant(f"{self.name}_HV", "bspline", [self.r, self.h],
-                              data.ravel(order="F"))
+        f = ca.interpolant(f"table_{self.key[:12] or self.name}_HV", "bspline", [self.r, self.h],
+                           data.ravel(order="F"))
+        if self.key:
+            _INTERPOLANTS[self.key] = f
+        return f
 
     @property
     def T(self) -> np.ndarray:
