@@ -30,9 +30,53 @@ import numpy as np
 from .dae import Block, sym
 from .errors import ModelError
 
-__all__ = ["line_force_block", "LINE_MODELS"]
+__all__ = ["line_force_block", "LINE_MODELS", "general_values"]
 
 LINE_MODELS = ("static", "storm", "dual", "sls", "wiechert")
+
+
+def general_values(model: str, n_arms: int, *, r0: float, tau: float, T_pre: float,
+                   T_bar: float | None = None, arms=None) -> dict[str, object]:
+    """Parameters of the ``general`` line block that make it the line model ``model``.
+
+    The general block ``T = c0 T_qs + c1 T_ref + sum_k c2_k T~_k``, ``tau_k dT~_k/dt = T_qs - T~_k``
+    holds every model of DESIGN.md 4.3 as a parameter setting, so one built (and compiled)
+    graph serves all of them:
+
+    ========  ======  ========  =========  ===================
+    model     c0      c1        T_ref      c2_k
+    ========  ======  ========  =========  ===================
+    static    1       0         T_pre      0
+    storm     r0      1 - r0    T_pre      0
+    dual      r0      1 - r0    T_bar      0
+    sls       r0      0         T_pre      (1 - r0, 0, ...)
+    wiechert  1+sum r 0         T_pre      -r_k
+    ========  ======  ========  =========  ===================
+
+    Arms a model does not use keep ``c2_k = 0``; their states relax harmlessly.
+    """
+    if model not in LINE_MODELS:
+        raise ModelError(f"line model {model!r} is not one of {', '.join(LINE_MODELS)}")
+    c2 = np.zeros(n_arms)
+    taus = np.full(n_arms, float(tau) if tau and tau > 0 else 120.0)
+    c0, c1, T_ref = 1.0, 0.0, float(T_pre)
+    if model in ("storm", "dual"):
+        c0, c1 = r0, 1.0 - r0
+        T_ref = float(T_pre if model == "storm" or T_bar is None else T_bar)
+    elif model == "sls":
+        if not tau or tau <= 0:
+            raise ModelError(f"the sls model needs tau > 0, got {tau!r}")
+        c0, c2[0] = r0, 1.0 - r0
+    elif model == "wiechert":
+        arms = list(arms) if arms is not None else [(r0 - 1.0, tau)]
+        if len(arms) > n_arms:
+            raise ModelError(f"{len(arms)} Wiechert arms for a general block with {n_arms}")
+        for k, (rk, tk) in enumerate(arms):
+            if tk <= 0:
+                raise ModelError(f"wiechert arm {k + 1} needs tau > 0, got {tk!r}")
+            c2[k], taus[k] = -float(rk), float(tk)
+        c0 = 1.0 + sum(float(rk) for rk, _ in arms)
+    return {"c0": c0, "c1": c1, "T_ref": T_ref, "c2": c2, "tau": taus}
 
 
 def line_force_block(name: str, table, fairlead_global, model: str = "sls", *, reference=None,
@@ -80,7 +124,7 @@ def line_force_block(name: str, table, fairlead_global, model: str = "sls", *, r
         ``moment`` (3) [N m] about ``reference``, both in global axes, ``range_ok`` (1 inside
         the table, 0 outside), ``range_margin`` [-] (see :meth:`LineTable.guard`).
     """
-    if model not in LINE_MODELS:
+    if model not in LINE_MODELS + ("general",):
         raise ModelError(f"line model {model!r} is not one of {', '.join(LINE_MODELS)}")
     line = getattr(table, "line", None)
     r0 = float(r0 if r0 is not None else getattr(line, "r0", 1.0))
@@ -107,6 +151,20 @@ def line_force_block(name: str, table, fairlead_global, model: str = "sls", *, r
     Tscale = max(T_pre, 1.0)
     if model == "static":
         T = Tqs
+    elif model == "general":
+        n = len(arms) if arms is not None else 1
+        vals = general_values("sls" if tau > 0 else "static", n, r0=r0, tau=tau, T_pre=T_pre)
+        pc0, pc1, pref = sym(name, "c0"), sym(name, "c1"), sym(name, "T_ref")
+        pc2, ptau = sym(name, "c2", n), sym(name, "tau", n)
+        Tt = sym(name, "T_relax", n)
+        p.update({"c0": pc0, "c1": pc1, "T_ref": pref, "c2": pc2, "tau": ptau})
+        values.update(vals)
+        units.update({"c0": "-", "c1": "-", "T_ref": "N", "c2": "-", "tau": "s"})
+        T = pc0 * Tqs + pc1 * pref + ca.dot(pc2, Tt)
+        x["T_relax"], ode["T_relax"] = Tt, (Tqs - Tt) / ptau
+        values["T_relax"] = np.full(n, T_pre if T0 is None else T0, dtype=float)
+        nominal["T_relax"] = Tscale
+        units["T_relax"] = "N"
     elif model in ("storm", "dual"):
         key, val = ("T_pre", T_pre) if model == "storm" else ("T_bar", T_bar)
         pr0, pT = sym(name, "r0"), sym(name, key)

@@ -19,11 +19,12 @@ from .dae import Dae, assemble
 from .errors import ModelError, SolverError
 from .forcing import Forcing
 from .hull import DOFS, HullModel, hull_forcing
-from .lineforce import LINE_MODELS, line_force_block
+from .lineforce import LINE_MODELS, general_values, line_force_block
 from .mooring import restoring_force
 from .tables import LineTables, build_tables
 
-__all__ = ["spar_model", "SparParts", "build_parts", "mean_offset", "FORCING_MARGIN"]
+__all__ = ["spar_model", "SparParts", "build_parts", "mean_offset", "rope_parameters",
+           "FORCING_MARGIN", "CHUNK_SPAN"]
 
 #: the environment tables run this long past the end of a run [s]: IDAS may step past its
 #: last output time and interpolate back
@@ -73,7 +74,7 @@ def mean_offset(parts: SparParts, hull: HullModel) -> np.ndarray:
     (U^2 only), steady current drag and mean wave drift, balanced by the static mooring and
     the hydrostatic restoring.
     """
-    load = hull.mean_load().total()
+    load = hull.mean_load().total
     K_hs = hull.hydrostatic_stiffness()
     free = [DOFS.index(d) for d in hull.dofs]
 
@@ -102,7 +103,9 @@ def spar_model(case: Case, rope_model: str = "sls", *, parts: SparParts | None =
     case
         The case (SI), e.g. ``symmoor.load_case()`` for the paper's spar.
     rope_model
-        One of ``static``, ``storm``, ``dual``, ``sls``, ``wiechert`` (DESIGN.md section 4.3).
+        One of ``static``, ``storm``, ``dual``, ``sls``, ``wiechert`` (DESIGN.md section 4.3),
+        or ``general``: one graph that becomes any of them by its parameters
+        (:func:`rope_parameters`), so that one compiled model serves every rope model.
     parts
         Tables and forcing from :func:`build_parts` (built here when ``None``); pass them to
         build several rope models on the same tables and realisation.
@@ -116,7 +119,7 @@ def spar_model(case: Case, rope_model: str = "sls", *, parts: SparParts | None =
         parameters ``line<i>.intact``, ``line<i>.r0``, ``line<i>.tau``, ... and the tables
         ``env.*``; outputs ``line<i>.tension`` [N], ``hull.surge`` [m], ..., loads.
     """
-    if rope_model not in LINE_MODELS:
+    if rope_model not in LINE_MODELS + ("general",):
         raise ModelError(f"unknown rope model {rope_model!r}; choose from {list(LINE_MODELS)}")
     parts = parts or build_parts(case)
     hull = HullModel(case.hull, parts.forcing, dofs=tuple(dofs or case.dofs),
@@ -131,13 +134,37 @@ def spar_model(case: Case, rope_model: str = "sls", *, parts: SparParts | None =
     for i, table in enumerate(parts.tables):
         fl = hull.fairlead_position(table.line.fairlead_body)
         kw = {"T_bar": T_bar[i]} if T_bar is not None else {}
-        if rope_model == "wiechert":
+        if rope_model in ("wiechert", "general"):
             kw["arms"] = case.wiechert_arms(table.line)
         b = line_force_block(f"line{i + 1}", table, fl, rope_model, reference=ref, **kw)
         blocks.append(b)
         moor = moor + _generalised(b)
     blocks.append(hull.block(moor))
     return assemble(blocks, name=f"spar_{rope_model}")
+
+
+def rope_parameters(case: Case, parts: SparParts, rope_model: str, hull: HullModel | None = None
+                    ) -> dict[str, np.ndarray]:
+    """Parameter values that make a ``general`` spar model behave as ``rope_model``.
+
+    The dual model's a-priori mean tensions come from :func:`mean_offset`.
+    """
+    n_arms = len(case.wiechert)
+    T_bar = [None] * parts.n_lines
+    if rope_model == "dual":
+        hull = hull or HullModel(case.hull, parts.forcing, dofs=case.dofs,
+                                 mooring_vertical_pretension=parts.vertical_pretension())
+        q_bar = mean_offset(parts, hull)
+        T_bar = [float(t.tension(*case.mooring.span(t.line, q_bar))) for t in parts.tables]
+    out: dict[str, np.ndarray] = {}
+    for i, table in enumerate(parts.tables):
+        line = table.line
+        vals = general_values(rope_model, n_arms, r0=line.r0, tau=line.tau or 0.0,
+                              T_pre=line.pretension, T_bar=T_bar[i],
+                              arms=case.wiechert_arms(line))
+        for k, v in vals.items():
+            out[f"line{i + 1}.{k}"] = np.atleast_1d(np.asarray(v, float))
+    return out
 
 
 def _generalised(block):
