@@ -72,7 +72,7 @@ class StormSettings:
     breaks: tuple[Break, ...] = ()
     rtol: float = 1e-6
     atol: float = 1e-6
-    jit: bool = True
+    jit: bool = False
     workers: int = field(default_factory=lambda: max(1, min(2, os.cpu_count() or 1)))
 
     def to_dict(self) -> dict:
@@ -166,3 +166,227 @@ def settings_from_table(t) -> StormSettings:
         breaks=tuple(parse_break(b) for b in breaks),
         rtol=t.number("rtol", d.rtol, positive=True), atol=t.number("atol", d.atol, positive=True),
         jit=jit)
+
+
+# ----------------------------------------------------------------------------------------------
+# running
+# ----------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Run:
+    """One time-domain run: a rope model, a seed, the output series and solver figures.
+
+    ``series`` maps output names to arrays over ``t``: ``surge`` ... ``yaw`` [m, rad],
+    ``tension_1`` ... [N], ``mooring_fx`` [N] (mooring force on the hull along x) and the rope
+    states ``T_relax_<line>_<k>`` [N].
+    """
+
+    model: str
+    seed: int
+    t: np.ndarray
+    series: dict
+    wall_s: float
+    steps: int
+    rhs_evals: int
+
+    def stats(self, transient: float) -> dict[str, dict[str, float]]:
+        """Statistics per series after ``transient`` [s]."""
+        from .results import statistics
+
+        return {k: statistics(v, self.t, transient) for k, v in self.series.items()
+                if not k.startswith("T_relax")}
+
+
+def _jit_options(flags: str = "-O0") -> dict:
+    """CasADi JIT options (CASADI-NOTES item 6), or {} when no C compiler is on the PATH."""
+    import shutil
+
+    if not (shutil.which("gcc") or shutil.which("cc")):
+        log.warning("no C compiler found: running the model interpreted (slow for long runs)")
+        return {}
+    return {"jit": True, "compiler": "shell", "jit_options": {"flags": [flags], "verbose": False}}
+
+
+@dataclass
+class StormModel:
+    """The built model of a case, shared by every rope model, seed and break of a study."""
+
+    case: object
+    settings: StormSettings
+    parts: object = None
+    dae: object = None
+    options: dict = field(default_factory=dict)
+    build_s: float = 0.0
+
+    @classmethod
+    def build(cls, case, settings: StormSettings) -> StormModel:
+        """Tables, forcing windows and the ``general`` spar model for runs of ``settings``."""
+        import time as _t
+
+        from .model import build_parts, spar_model
+
+        check_settings(settings, len(case.mooring.lines))
+        tic = _t.perf_counter()
+        parts = build_parts(case, settings.duration)
+        dae = spar_model(case, "general", parts=parts)
+        opts = _jit_options() if settings.jit else {}
+        return cls(case, settings, parts, dae, opts, _t.perf_counter() - tic)
+
+    def run(self, model: str, seed: int, progress: ProgressFn | None = None) -> Run:
+        """One run of rope model ``model`` on realisation ``seed`` with the settings' breaks."""
+        from .model import CHUNK_SPAN, rope_parameters
+        from .simulate import Switch, simulate
+
+        s = self.settings
+        t = np.arange(0.0, s.duration + 0.5 * s.dt_out, s.dt_out)
+        t = t[t <= s.duration + 1e-9]
+        p = rope_parameters(self.case, self.parts, model)
+        switches = []
+        for b in s.breaks:
+            if b.time <= 0.0:
+                p[f"line{b.line}.intact"] = np.array([0.0])
+            else:
+                switches.append(Switch(b.time, {f"line{b.line}.intact": 0.0}))
+        steps = max(1, int(round(CHUNK_SPAN / s.dt_out)))
+        last = [0.0]
+
+        def tick(tt: float) -> None:
+            if progress is not None and (tt - last[0] >= s.duration / 10 or tt >= s.duration):
+                last[0] = tt
+                progress(f"  {model:>8s} seed {seed}: t = {tt:7.0f} s of {s.duration:.0f} s")
+
+        r = simulate(self.dae, t, p=p, switches=switches, rtol=s.rtol, atol=s.atol,
+                     options=self.options, chunk_steps=steps,
+                     windows=self.parts.forcing.windows(seed), progress=tick)
+        return Run(model, int(seed), r.t, _series(r, self.parts.n_lines), r.wall_s,
+                   int(r.stats.get("nsteps", 0)), int(r.stats.get("nfevals", 0)))
+
+
+def _series(r, n_lines: int) -> dict:
+    out = {d: r[f"hull.{d}"] for d in ("surge", "sway", "heave", "roll", "pitch", "yaw")}
+    fx = 0.0
+    for i in range(1, n_lines + 1):
+        out[f"tension_{i}"] = r[f"line{i}.tension"]
+        fx = fx + r[f"line{i}.force"][:, 0]
+    out["mooring_fx"] = fx
+    for i in range(1, n_lines + 1):
+        st = np.atleast_2d(r[f"line{i}.T_relax"].T).T
+        for k in range(st.shape[1]):
+            out[f"T_relax_{i}_{k + 1}"] = st[:, k]
+    return out
+
+
+def run_storm(case, settings: StormSettings, progress: ProgressFn | None = None,
+              model: StormModel | None = None) -> tuple[StormModel, list[Run]]:
+    """Every (rope model, seed) run of ``settings``; parallel over ``settings.workers`` processes.
+
+    The model is built and compiled once in this process (a first short run), then the runs
+    are forked so that workers reuse the compiled code.
+    """
+    sm = model or StormModel.build(case, settings)
+    jobs = [(m, s) for s in settings.seeds for m in settings.models]
+    if progress:
+        progress(f"{len(jobs)} run(s) of {settings.duration:.0f} s: models {', '.join(settings.models)}; "
+                 f"seeds {', '.join(map(str, settings.seeds))}"
+                 + (f"; breaks {', '.join(b.label() for b in settings.breaks)}" if settings.breaks else ""))
+    workers = min(settings.workers, len(jobs))
+    if workers <= 1 or len(jobs) == 1:
+        return sm, [sm.run(m, s, progress) for m, s in jobs]
+    import multiprocessing as mp
+
+    first = sm.run(*jobs[0], progress)          # compiles in this process; children inherit it
+    global _FORKED
+    _FORKED = (sm, progress)
+    ctx = mp.get_context("fork")
+    with ctx.Pool(workers, initializer=_worker_init) as pool:
+        rest = pool.map(_worker_run, jobs[1:], chunksize=1)
+    _FORKED = None
+    return sm, [first, *rest]
+
+
+_FORKED = None
+
+
+def _worker_init() -> None:
+    os.environ["OPENBLAS_NUM_THREADS"] = "1"
+
+
+def _worker_run(job):
+    sm, progress = _FORKED
+    return sm.run(job[0], job[1], progress)
+
+
+# ----------------------------------------------------------------------------------------------
+# results folder
+# ----------------------------------------------------------------------------------------------
+#: series written to summary.json statistics (SI): surge [m] and each line's tension [N]
+def summary_keys(n_lines: int) -> list[str]:
+    """Quantities with statistics in ``summary.json``: ``surge`` and ``tension_1..n``."""
+    return ["surge"] + [f"tension_{i}" for i in range(1, n_lines + 1)]
+
+
+def summarise(sm: StormModel, runs: Sequence[Run]) -> dict:
+    """The ``summary.json`` content: settings, per-model statistics (pooled over seeds) and
+    per-seed statistics and solver figures."""
+    import casadi
+
+    from . import __version__
+
+    s = sm.settings
+    keys = summary_keys(sm.parts.n_lines) + ["sway", "heave", "roll", "pitch", "yaw", "mooring_fx"]
+    models: dict = {}
+    per_seed: dict = {}
+    for m in s.models:
+        rs = [r for r in runs if r.model == m]
+        pooled = {}
+        for k in keys:
+            vals = np.concatenate([r.series[k][r.t >= s.transient] for r in rs])
+            pooled[k] = {"mean": float(vals.mean()), "std": float(vals.std()),
+                         "min": float(vals.min()), "max": float(vals.max())}
+            if len(rs) > 1:
+                mx = [float(r.series[k][r.t >= s.transient].max()) for r in rs]
+                pooled[k]["max_mean_over_seeds"] = float(np.mean(mx))
+        models[m] = pooled
+        per_seed[m] = {str(r.seed): r.stats(s.transient) for r in rs}
+    case = sm.case
+    return {
+        "software": {"symmoor": __version__, "casadi": casadi.__version__},
+        "case": {"title": case.title, "source": case.source, "path": case.path},
+        "settings": {**s.to_dict(), "units": "SI (m, rad, N, s)",
+                     "statistics": f"over t >= {s.transient:g} s (transient discarded)"},
+        "models": models,
+        "seeds": per_seed,
+        "runs": [{"model": r.model, "seed": r.seed, "wall_s": r.wall_s, "steps": r.steps,
+                  "rhs_evals": r.rhs_evals} for r in runs],
+        "build_s": sm.build_s,
+    }
+
+
+def write_results(out, sm: StormModel, runs: Sequence[Run], *, figures: bool = True) -> dict:
+    """Write the results folder atomically: ``timeseries*.csv``, ``summary.json``, figures, report.
+
+    ``timeseries.csv`` holds the first seed, one column group per rope model
+    (``<model>.surge`` [m], ``<model>.tension_<i>`` [N], ... and the rope states); other seeds
+    go to ``timeseries_seed<k>.csv``.
+    """
+    from pathlib import Path
+
+    from .results import atomic_folder, write_csv, write_json
+
+    summary = summarise(sm, runs)
+    seeds = sm.settings.seeds
+    with atomic_folder(out) as tmp:
+        for k, seed in enumerate(seeds):
+            rs = [r for r in runs if r.seed == seed]
+            cols = {"time": rs[0].t}
+            for r in rs:
+                cols.update({f"{r.model}.{q}": v for q, v in r.series.items()})
+            write_csv(Path(tmp) / ("timeseries.csv" if k == 0 else f"timeseries_seed{seed}.csv"), cols)
+        if figures:
+            from .plots.storm import storm_figures
+
+            summary["figures"] = [p.name for p in storm_figures(tmp, sm, runs)]
+        write_json(Path(tmp) / "summary.json", summary)
+        from .report import write_report
+
+        write_report(Path(tmp) / "report.md", summary, sm, runs)
+    return summary

@@ -1,0 +1,111 @@
+"""``report.md`` of a storm run: statistics in the paper's units and the paper's claims checked.
+
+Each check states the paper's statement (digest section 6), our numbers and a verdict; a
+check whose runs are missing says so instead of guessing.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .units import FT, KIP, LBF
+
+__all__ = ["write_report", "checks", "slope"]
+
+
+def slope(run, transient: float) -> float:
+    """Least-squares slope d(mooring Fx)/d(surge) of a run's points after ``transient`` [N/m]."""
+    keep = run.t >= transient
+    x, f = run.series["surge"][keep], run.series["mooring_fx"][keep]
+    return float(np.polyfit(x, f, 1)[0])
+
+
+def checks(summary: dict, runs, transient: float) -> list[dict]:
+    """The paper's claims (digest section 6 / issue 4 item 7) against the runs.
+
+    Returns rows ``{"claim", "paper", "ours", "verdict"}``.
+    """
+    M = summary["models"]
+    rows = []
+
+    def have(*ms):
+        return all(m in M for m in ms)
+
+    if have("sls", "static"):
+        a, b = M["sls"]["surge"]["mean"], M["static"]["surge"]["mean"]
+        d = abs(a - b) / abs(b)
+        rows.append({"claim": "viscoelastic mean surge equals the static model's (within 1 %)",
+                     "paper": "equal (Figs 13, 18)",
+                     "ours": f"{a / FT:.1f} ft vs {b / FT:.1f} ft ({100 * d:.2f} %)",
+                     "verdict": "holds" if d <= 0.01 else "does not hold"})
+        ta, tb = M["sls"]["tension_1"]["mean"], M["static"]["tension_1"]["mean"]
+        rows.append({"claim": "viscoelastic mean line-1 tension equals the static model's",
+                     "paper": "equal (Figs 14, 19)",
+                     "ours": f"{ta / KIP:.0f} vs {tb / KIP:.0f} kips ({100 * abs(ta - tb) / tb:.2f} %)",
+                     "verdict": "holds" if abs(ta - tb) / tb <= 0.01 else "does not hold"})
+        rows.append({"claim": "mean surge near -200 ft at the documented defaults",
+                     "paper": "about -200 ft (Fig 15 window)",
+                     "ours": f"static {b / FT:.1f} ft",
+                     "verdict": "holds" if abs(b / FT + 200) <= 10 else "does not hold (see calibration)"})
+    if have("sls", "static", "storm"):
+        for q, lab in (("surge", "surge"), ("tension_1", "line-1 tension")):
+            s, st, sl = (M[m][q]["std"] for m in ("static", "storm", "sls"))
+            closer = abs(sl - st) < abs(sl - s)
+            u, f = (FT, "ft") if q == "surge" else (KIP, "kips")
+            rows.append({"claim": f"viscoelastic {lab} std closer to the storm model's than to the static",
+                         "paper": "close to storm (Figs 18, 19)",
+                         "ours": f"static {s / u:.2f}, storm {st / u:.2f}, sls {sl / u:.2f} {f}",
+                         "verdict": "holds" if closer else "does not hold"})
+    if have("static", "storm"):
+        rs = {r.model: r for r in runs if r.seed == runs[0].seed}
+        k_static, k_storm = slope(rs["static"], transient), slope(rs["storm"], transient)
+        ratio = k_storm / k_static
+        rows.append({"claim": "storm/static global slope of Fx vs surge (Fig 17 data) 2.3 +- 0.1",
+                     "paper": "about 2.3 (= 30/13)",
+                     "ours": f"{ratio:.2f} ({-k_storm / (LBF / FT):.0f} vs {-k_static / (LBF / FT):.0f} lb/ft)",
+                     "verdict": "holds" if abs(ratio - 2.3) <= 0.1 else
+                     "does not hold: the lumped model scales tension changes by r0 but not the "
+                     "change of line direction, so the global slope is below r0"})
+    if have("sls", "dual"):
+        a, b = M["sls"]["surge"]["min"], M["dual"]["surge"]["min"]
+        rows.append({"claim": "viscoelastic extreme surge 1.5 % larger than dual-stiffness",
+                     "paper": "+1.5 % (Fig 18)",
+                     "ours": f"{a / FT:.1f} vs {b / FT:.1f} ft ({100 * (abs(a) / abs(b) - 1):+.2f} %)",
+                     "verdict": "holds" if 0 < abs(a) / abs(b) - 1 <= 0.03 else "does not hold"})
+        a, b = M["sls"]["tension_1"]["max"], M["dual"]["tension_1"]["max"]
+        rows.append({"claim": "viscoelastic max line-1 tension 0.09 % lower than dual-stiffness",
+                     "paper": "-0.09 % (Fig 19)",
+                     "ours": f"{a / KIP:.0f} vs {b / KIP:.0f} kips ({100 * (a / b - 1):+.2f} %)",
+                     "verdict": "holds" if abs(a / b - 1) <= 0.01 else "does not hold"})
+    return rows
+
+
+def write_report(path: Path, summary: dict, sm, runs) -> None:
+    """Write the markdown report of a storm run."""
+    s = sm.settings
+    lines = [f"# symmoor storm run — {summary['case']['title']}", "",
+             f"Source: {summary['case']['source']}.", "",
+             f"Models {', '.join(s.models)}; seeds {', '.join(map(str, s.seeds))}; duration "
+             f"{s.duration:g} s; output every {s.dt_out:g} s; statistics after the first "
+             f"{s.transient:g} s; IDAS rtol {s.rtol:g}"
+             + (f"; line breaks {', '.join(b.label() for b in s.breaks)}" if s.breaks else "") + ".",
+             "", "## Statistics (pooled over seeds)", "",
+             "| model | surge mean [ft] | surge std [ft] | surge min [ft] | T1 mean [kips] | "
+             "T1 std [kips] | T1 max [kips] |", "|---|---|---|---|---|---|---|"]
+    for m, st in summary["models"].items():
+        su, t1 = st["surge"], st["tension_1"]
+        lines.append(f"| {m} | {su['mean'] / FT:.1f} | {su['std'] / FT:.2f} | {su['min'] / FT:.1f} | "
+                     f"{t1['mean'] / KIP:.0f} | {t1['std'] / KIP:.1f} | {t1['max'] / KIP:.0f} |")
+    rows = checks(summary, runs, s.transient)
+    if rows:
+        lines += ["", "## The paper's statements checked", "",
+                  "| statement | paper | ours | verdict |", "|---|---|---|---|"]
+        lines += [f"| {r['claim']} | {r['paper']} | {r['ours']} | {r['verdict']} |" for r in rows]
+    figs = summary.get("figures", [])
+    if figs:
+        lines += ["", "## Figures", ""] + [f"![{f}]({f})" for f in figs]
+    lines += ["", "Solver: " + "; ".join(f"{r['model']} seed {r['seed']}: {r['wall_s']:.1f} s, "
+                                        f"{r['steps']} steps" for r in summary["runs"]) + ".", ""]
+    Path(path).write_text("\n".join(lines))
