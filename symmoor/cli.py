@@ -1,14 +1,56 @@
-"""The ``symmoor`` command: a thin argparse layer over the public API."""
+"""The ``symmoor`` command: a thin argparse layer over the public API (docs/cli.md)."""
 
 from __future__ import annotations
 
 import argparse
 import sys
+import time
 
 from .errors import SymmoorError
 
 
+def _progress(msg: str) -> None:
+    print(msg, file=sys.stderr, flush=True)
+
+
 def _run(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
+    from .case import load_case
+    from .storm import ROPE_MODELS, parse_break, parse_seeds, run_storm, write_results
+
+    tic = time.perf_counter()
+    case = load_case(args.case)
+    s = case.run
+    models = tuple(args.model) if args.model else s.models
+    for m in models:
+        if m not in ROPE_MODELS:
+            raise SymmoorError(f"--model {m!r} is not one of {', '.join(ROPE_MODELS)}")
+    s = replace(s, models=models,
+                duration=float(args.duration) if args.duration is not None else s.duration,
+                seeds=parse_seeds(args.seed) if args.seed is not None else s.seeds,
+                breaks=tuple(parse_break(b) for b in args.breaks) if args.breaks else s.breaks,
+                jit=args.jit if args.jit is not None else s.jit,
+                transient=float(args.transient) if args.transient is not None else s.transient)
+    if args.transient is None and s.transient >= s.duration:
+        s = replace(s, transient=s.duration / 3)
+        _progress(f"note: the run is shorter than the default transient; statistics after "
+                  f"{s.transient:g} s (set --transient to choose)")
+    if args.workers:
+        s = replace(s, workers=int(args.workers))
+    _progress(f"symmoor run: {case.title} ({case.path})")
+    sm, runs = run_storm(case, s, progress=_progress)
+    summary = write_results(args.out, sm, runs)
+    print(f"results written to {args.out}/ (summary.json, timeseries.csv, report.md, "
+          f"{len(summary.get('figures', []))} figures) in {time.perf_counter() - tic:.0f} s")
+    for m, st in summary["models"].items():
+        su, t1 = st["surge"], st["tension_1"]
+        print(f"  {m:>8s}: surge mean {su['mean']:8.2f} m, std {su['std']:6.2f} m; "
+              f"line-1 tension mean {t1['mean'] / 1e6:6.3f} MN, max {t1['max'] / 1e6:6.3f} MN")
+    return 0
+
+
+def _material(args: argparse.Namespace) -> int:
     from .plots.design import fig11
     from .plots.material import material_figures
 
@@ -25,9 +67,27 @@ def build_parser() -> argparse.ArgumentParser:
     """The command-line parser (documented in docs/cli.md)."""
     ap = argparse.ArgumentParser(prog="symmoor", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
-    run = sub.add_parser("run", help="run the main job on the embedded paper case")
+    run = sub.add_parser("run", help="storm time-domain runs of a case (default: the paper's spar)")
+    run.add_argument("case", nargs="?", default=None,
+                     help="case file (TOML); default: the embedded OMAE2010-20040 spar")
+    run.add_argument("--model", nargs="+", metavar="MODEL",
+                     help="rope models: static storm dual sls wiechert (default: the case's, "
+                          "the paper's four)")
+    run.add_argument("--duration", type=float, metavar="S", help="simulated time [s] (default 10800)")
+    run.add_argument("--seed", metavar="N|N-M", help="seed or range, e.g. 1 or 1-8 (default 1)")
+    run.add_argument("--break", dest="breaks", action="append", metavar="LINE@TIME",
+                     help="line LINE breaks at TIME [s], e.g. 9@2350 (repeatable)")
+    run.add_argument("--transient", type=float, metavar="S",
+                     help="start-up time left out of the statistics [s] (default 1200)")
     run.add_argument("--out", default="results", help="output folder (default: results)")
+    run.add_argument("--workers", type=int, help="parallel processes (default: 2)")
+    run.add_argument("--jit", dest="jit", action="store_true", default=None,
+                     help="compile the model with CasADi JIT (needs gcc)")
+    run.add_argument("--no-jit", dest="jit", action="store_false")
     run.set_defaults(func=_run)
+    mat = sub.add_parser("material", help="the paper's material figures (Figs 2-7, 9-11)")
+    mat.add_argument("--out", default="results/material", help="output folder")
+    mat.set_defaults(func=_material)
     from .design import add_tau_command
 
     add_tau_command(sub)
@@ -39,7 +99,7 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except SymmoorError as err:
+    except (SymmoorError, ValueError) as err:
         print(f"symmoor: error: {err}", file=sys.stderr)
         return 2
 
