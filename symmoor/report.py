@@ -82,8 +82,8 @@ def checks(summary: dict, runs, transient: float) -> list[dict]:
     return rows
 
 
-def write_report(path: Path, summary: dict, sm, runs) -> None:
-    """Write the markdown report of a storm run."""
+def write_report(path: Path, summary: dict, sm, runs, extra_rows=()) -> None:
+    """Write the markdown report of a storm run (``extra_rows``: more checklist rows)."""
     s = sm.settings
     lines = [f"# symmoor storm run — {summary['case']['title']}", "",
              f"Source: {summary['case']['source']}.", "",
@@ -98,7 +98,7 @@ def write_report(path: Path, summary: dict, sm, runs) -> None:
         su, t1 = st["surge"], st["tension_1"]
         lines.append(f"| {m} | {su['mean'] / FT:.1f} | {su['std'] / FT:.2f} | {su['min'] / FT:.1f} | "
                      f"{t1['mean'] / KIP:.0f} | {t1['std'] / KIP:.1f} | {t1['max'] / KIP:.0f} |")
-    rows = checks(summary, runs, s.transient)
+    rows = checks(summary, runs, s.transient) + list(extra_rows)
     if rows:
         lines += ["", "## The paper's statements checked", "",
                   "| statement | paper | ours | verdict |", "|---|---|---|---|"]
