@@ -73,7 +73,7 @@ def mean_offset(parts: SparParts, hull: HullModel) -> np.ndarray:
     (U^2 only), steady current drag and mean wave drift, balanced by the static mooring and
     the hydrostatic restoring.
     """
-    load = hull.mean_load().total()
+    load = hull.mean_load().total
     K_hs = hull.hydrostatic_stiffness()
     free = [DOFS.index(d) for d in hull.dofs]
 
