@@ -55,7 +55,7 @@ from .environment import (G, RHO_WATER, EnvironmentSpec, WaveComponents, WindCom
 from .errors import ModelError
 
 __all__ = ["ForcingGeometry", "Forcing", "build_forcing", "tabulate", "hermite_lookup",
-           "interleave"]
+           "interleave", "wave_channel_coefficients"]
 
 _OFFSETS = ca.DM([0, 1, 2, 3])
 
@@ -166,6 +166,32 @@ class ForcingGeometry:
     rho: float = RHO_WATER
 
 
+def wave_channel_coefficients(geometry: ForcingGeometry, omega, k=None) -> dict[str, np.ndarray]:
+    """Complex value of each first-order wave channel per unit complex wave amplitude.
+
+    A wave component ``Re(a exp(i omega t))`` at the origin gives the channel
+    ``Re(a H_c(omega) exp(i omega t))``; ``H_c`` is returned for ``eta`` [-],
+    ``wave_force`` [N/m], ``wave_moment`` [N m/m], ``wave_heave`` [N/m] (when the geometry
+    has a keel) and ``u0 .. u{n-1}`` [1/s]. ``k`` [1/m] defaults to deep water
+    ``omega^2 / g``. :meth:`Forcing.tables` and the frequency-domain analysis
+    (:mod:`symmoor.spar_linear`) both use this.
+    """
+    om = np.asarray(omega, dtype=float)
+    k = om**2 / G if k is None else np.asarray(k, dtype=float)
+    zs = np.asarray(geometry.strip_z)
+    decay = np.exp(np.outer(k, zs))                          # (n_omega, n_strips)
+    acc = 1j * (om**2)[:, None] * decay                      # particle acceleration per strip
+    out = {"eta": np.ones_like(om, dtype=complex),
+           "wave_force": acc @ np.asarray(geometry.strip_inertia),
+           "wave_moment": acc @ (np.asarray(geometry.strip_inertia) * zs)}
+    if geometry.keel_depth is not None:
+        out["wave_heave"] = (geometry.rho * G * geometry.keel_area
+                             * np.exp(-k * geometry.keel_depth)).astype(complex)
+    for j in range(len(zs)):
+        out[f"u{j}"] = (om * decay[:, j]).astype(complex)
+    return out
+
+
 @dataclass(frozen=True)
 class Forcing:
     """Tabulated excitation of one environment and geometry; seeds change only parameter data.
@@ -234,19 +260,10 @@ class Forcing:
             if self._default:
                 return dict(self._default)
         waves, wind = self.components(seed)
-        geo = self.geometry
-        om, k, c = waves.omega, waves.k, waves.complex_amplitude
-        cols = {"eta": c}
-        zs = np.asarray(geo.strip_z)
-        decay = np.exp(np.outer(k, zs))                      # (nc, n_strips)
-        acc = 1j * (om**2)[:, None] * decay * c[:, None]      # particle acceleration per strip
-        cols["wave_force"] = acc @ np.asarray(geo.strip_inertia)
-        cols["wave_moment"] = acc @ (np.asarray(geo.strip_inertia) * zs)
-        if geo.keel_depth is not None:
-            cols["wave_heave"] = geo.rho * G * geo.keel_area * np.exp(-k * geo.keel_depth) * c
-        for j in range(len(zs)):
-            cols[f"u{j}"] = om * decay[:, j] * c
-        sq = np.sqrt(drift_coefficient(self.env.drift, om, geo.drift_radius, geo.rho)) * c
+        om, c = waves.omega, waves.complex_amplitude
+        cols = {q: v * c for q, v in wave_channel_coefficients(self.geometry, om, waves.k).items()}
+        sq = np.sqrt(drift_coefficient(self.env.drift, om, self.geometry.drift_radius,
+                                       self.geometry.rho)) * c
         cols["drift_p"], cols["drift_q"] = sq, -1j * sq
         names = list(cols)
         V, D = tabulate(om, np.column_stack([cols[q] for q in names]), self.dt, self.n)

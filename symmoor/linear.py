@@ -24,6 +24,7 @@ object) and evaluated many times.
 from __future__ import annotations
 
 import logging
+import re
 import weakref
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -321,6 +322,17 @@ class Linearizer:
             self._pjac[pidx] = lambda x, z, pv, u, t, f=f, i=list(pidx): f(x, z, pv, u, t, pv[i])
         return self._pjac[pidx]
 
+    def _param_entry(self, name: str) -> int | None:
+        """Index in ``p`` of an entry ``"block.key[i]"`` of a vector parameter (else ``None``)."""
+        m = re.fullmatch(r"(.+)\[(\d+)\]", name)
+        if m is None or m.group(1) not in self._names["p"]:
+            return None
+        sl, i = self._names["p"][m.group(1)], int(m.group(2))
+        if not 0 <= i < sl.stop - sl.start:
+            raise ValueError(f"input {name!r}: parameter {m.group(1)!r} has "
+                             f"{sl.stop - sl.start} entries")
+        return sl.start + i
+
     def linearize(self, op: OperatingPoint, inputs: Sequence[str] | None = None,
                   outputs: Sequence[str] | None = None) -> LinearModel:
         """See :func:`linearize`."""
@@ -334,10 +346,14 @@ class Linearizer:
         outputs = list(dae.names["out"]) if outputs is None else list(outputs)
         u_names = [n for n in inputs if n in dae.names["u"]]
         p_names = [n for n in inputs if n in dae.names["p"]]
-        unknown = [n for n in inputs if n not in u_names and n not in p_names]
+        p_entries = {n: e for n in inputs if n not in u_names and n not in p_names
+                     and (e := self._param_entry(n)) is not None}
+        unknown = [n for n in inputs if n not in u_names and n not in p_names
+                   and n not in p_entries]
         if unknown:
-            raise ValueError(f"inputs: {unknown} are neither inputs nor parameters of model "
-                             f"{dae.name!r}; inputs: {list(dae.names['u'])}")
+            raise ValueError(f"inputs: {unknown} are neither inputs, parameters nor entries "
+                             f"'name[i]' of vector parameters of model {dae.name!r}; inputs: "
+                             f"{list(dae.names['u'])}")
         bad_out = [n for n in outputs if n not in dae.names["out"]]
         if bad_out:
             raise ValueError(f"outputs: {bad_out} are not outputs of model {dae.name!r}; "
@@ -348,12 +364,12 @@ class Linearizer:
         for n in inputs:                                     # keep the caller's order
             if n in u_names:
                 cols.append(J[:, nx + nz + np.array(_indices(dae, "u", [n]), int)])
-            else:
-                pidx = tuple(_indices(dae, "p", [n]))
-                cols.append(np.asarray(self._param_jacobian(pidx)(*args), float)
-                            .reshape(nx + nz + ny, len(pidx)))
-            kind = "u" if n in u_names else "p"
-            in_scalar.extend(_scalar_names(dae, kind, [n]))
+                in_scalar.extend(_scalar_names(dae, "u", [n]))
+                continue
+            pidx = (p_entries[n],) if n in p_entries else tuple(_indices(dae, "p", [n]))
+            cols.append(np.asarray(self._param_jacobian(pidx)(*args), float)
+                        .reshape(nx + nz + ny, len(pidx)))
+            in_scalar.extend([n] if n in p_entries else _scalar_names(dae, "p", [n]))
         Jin = np.hstack(cols) if cols else np.zeros((nx + nz + ny, 0))
         oidx = nx + nz + np.array(_indices(dae, "out", outputs), int)
         fx, fz, fw = J[:nx, :nx], J[:nx, nx:nx + nz], Jin[:nx]
@@ -446,7 +462,8 @@ def linearize(dae: Dae, op: OperatingPoint, inputs: Sequence[str] | None = None,
         Operating point (an equilibrium or any consistent point, :meth:`OperatingPoint.at`).
     inputs
         Qualified names of model inputs and/or parameters (parameters are promoted to
-        inputs); default all of ``u``. Order kept.
+        inputs), or single entries ``"block.key[i]"`` of vector parameters (e.g. one value
+        of a forcing table); default all of ``u``. Order kept.
     outputs
         Qualified output names; default all of ``out``.
 
