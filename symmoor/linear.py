@@ -388,7 +388,8 @@ class Linearizer:
             A, B, C, D = fx, fw, hx, hw
         return LinearModel(A=A, B=B, C=C, D=D, states=tuple(_scalar_names(dae, "x")),
                            inputs=tuple(in_scalar),
-                           outputs=tuple(_scalar_names(dae, "out", outputs)), op=op)
+                           outputs=tuple(s for n in outputs for s in _scalar_names(dae, "out", [n])),
+                           op=op)
 
 
 _CACHE: dict[int, tuple[weakref.ref, Linearizer]] = {}
