@@ -1,12 +1,14 @@
 """Time equilibrium + linearisation + eigen-analysis after the model is built.
 
-Models: the SDOF mass-SLS model (30/13 x 1e5 N/m, tau = 120 s, m from Eq 14 for T_N = 120 s),
-and a stand-in of the paper case's size until the spar model exists (3 planar DOFs, 9 lines
-with 3-arm Wiechert ropes: 33 states, 10^3 extra parameters). Prints the first call (which
-builds the CasADi Functions of the model's Linearizer) and the median of repeated calls.
-Last line: one JSON object with ``equilibrium_s``, ``linearize_s``, ``eigen_s``, ``total_s``
-(SDOF medians per call), ``first_call_s``, ``model_build_s``, ``repeats``, and the same
-figures with a ``proxy_`` prefix.
+Models: the paper case (the OMAE2010-20040 spar, SLS lines, 6 DOF, 21 states, forcing tables
+of 60 s as parameters, mean-load equilibrium as in symmoor.spar_linear), the SDOF mass-SLS
+model (30/13 x 1e5 N/m, tau = 120 s, m from Eq 14 for T_N = 120 s), and a synthetic stand-in
+of the paper case's size (3 planar DOFs, 9 lines with 3-arm Wiechert ropes: 33 states, 10^3
+extra parameters). Prints the first call (which builds the CasADi Functions of the model's
+Linearizer) and the median of repeated calls. Last line: one JSON object with
+``equilibrium_s``, ``linearize_s``, ``eigen_s``, ``total_s`` (paper case, medians per call,
+after the model is built), ``first_call_s``, ``model_build_s``, ``repeats``, and the same
+figures with ``sdof_`` and ``proxy_`` prefixes.
 
 Run from the repository root: ``PYTHONPATH=. python benchmarks/linear.py`` (or after
 ``pip install -e .``).
@@ -50,15 +52,15 @@ def proxy_model() -> sm.Dae:
     return assemble(blocks, "proxy")
 
 
-def time_calls(dae: sm.Dae, repeats: int):
+def time_calls(dae: sm.Dae, repeats: int, p=None):
     """First call and median per-call times [s] of equilibrium, linearize and modes."""
     tic = time.perf_counter()
-    modes(linearize(dae, equilibrium(dae)))
+    modes(linearize(dae, equilibrium(dae, p)))
     first = time.perf_counter() - tic
     te, tl, tm, tt = [], [], [], []
     for _ in range(repeats):
         t0 = time.perf_counter()
-        op = equilibrium(dae)
+        op = equilibrium(dae, p)
         t1 = time.perf_counter()
         lm = linearize(dae, op)
         t2 = time.perf_counter()
@@ -80,7 +82,26 @@ def _line(label, f):
             f"total {f['total_s'] * 1e3:.3f} ms")
 
 
+def paper_case(repeats: int):
+    """The OMAE2010-20040 spar with SLS lines: build, then time the linear analysis."""
+    from symmoor.case import load_case
+    from symmoor.model import build_parts, spar_model
+    from symmoor.spar_linear import mean_load_parameters
+
+    case = load_case()
+    parts = build_parts(case, 60.0, window=None)
+    tic = time.perf_counter()
+    dae = spar_model(case, "sls", parts=parts)
+    build = time.perf_counter() - tic
+    p = mean_load_parameters(dae, parts.forcing)
+    table, fig = time_calls(dae, repeats, p)
+    fig["model_build_s"] = build
+    fig.update(nx=dae.size("x"), np=dae.size("p"))
+    return table, fig
+
+
 def main(repeats: int = 200) -> dict:
+    ctable, cfig = paper_case(max(repeats // 10, 5))
     mat = sm.SLS(E0A=30e5, AE_inf=13e5, tau=120.0)
     mass = float(mat.storage_stiffness(120.0)) * (120.0 / (2 * np.pi)) ** 2   # Eq 14, T_N = 120 s
     tic = time.perf_counter()
@@ -100,10 +121,16 @@ def main(repeats: int = 200) -> dict:
     print(f"proxy (nx = {proxy.size('x')}, np = {proxy.size('p')}) model build "
           f"{pbuild * 1e3:.1f} ms")
     print(_line("proxy", pfig))
-    fig.update({f"proxy_{k}": val for k, val in pfig.items()})
-    fig.update(proxy_nx=proxy.size("x"), proxy_np=proxy.size("p"))
-    print(json.dumps(fig))
-    return fig
+    print(f"paper case (spar, sls lines; nx = {cfig['nx']}, np = {cfig['np']}) model build "
+          f"{cfig['model_build_s'] * 1e3:.1f} ms")
+    print(ctable.to_text())
+    print(_line("paper case", cfig))
+    out = dict(cfig)
+    out.update({f"sdof_{k}": val for k, val in fig.items()})
+    out.update({f"proxy_{k}": val for k, val in pfig.items()})
+    out.update(proxy_nx=proxy.size("x"), proxy_np=proxy.size("p"))
+    print(json.dumps(out))
+    return out
 
 
 if __name__ == "__main__":

@@ -658,7 +658,7 @@ def _linearize_command(args: argparse.Namespace) -> int:
         md = spar_modes(case, m, parts, dae=dae, stiffness=ms)
         print(md.to_text())
         frac = ms.geometric_fraction()
-        print("geometric (line-direction) share of the static diagonal stiffness: "
+        print("geometric (line-direction) share of the long-period diagonal stiffness: "
               + ", ".join(f"{d} {100 * v:.1f} %" for d, v in frac.items()))
         print()
         written.append(_write_matrix_csv(out / f"K_{m}.csv", periods, ms.K.real))
@@ -667,6 +667,16 @@ def _linearize_command(args: argparse.Namespace) -> int:
         if m in ("sls", "wiechert"):
             written.append(plot_stiffness_vs_period(case, ms, out / f"fig09_{m}.png"))
             written.append(plot_damping_ratio(case, ms, out / f"fig10_{m}.png"))
+        if args.spectra:
+            from .plots.linear import plot_response_spectra
+
+            sr = frequency_response(case, m, parts, dae=dae)
+            print(f"frequency-domain standard deviations ({m}, stochastic drag, "
+                  f"{sr.iterations} iterations):")
+            for row in sr.rows():
+                print("  " + ", ".join(f"{k} {v:.4g}" if isinstance(v, float) else f"{v}"
+                                       for k, v in row.items()))
+            written.append(plot_response_spectra(sr, out / f"spectra_{m}.png"))
     print(f"written to {out}:")
     for p in written:
         print(f"  {p}")
@@ -693,5 +703,7 @@ def add_linearize_command(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--period-min", type=float, default=1.0, help="shortest period [s] (default 1)")
     p.add_argument("--period-max", type=float, default=1e5, help="longest period [s] (default 1e5)")
     p.add_argument("--n-periods", type=int, default=200, help="number of periods (default 200)")
+    p.add_argument("--spectra", action="store_true",
+                   help="also the storm's response spectra and standard deviations (surge, line 1)")
     p.set_defaults(func=_linearize_command)
     return p
