@@ -14,18 +14,10 @@ from pathlib import Path
 import numpy as np
 
 from ..material import SLS
+from .mooring import _plt
 
 __all__ = ["fig09_data", "fig10_data", "plot_stiffness_vs_period", "plot_damping_ratio",
            "plot_response_spectra"]
-
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def _rope(case):
