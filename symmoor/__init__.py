@@ -14,6 +14,7 @@ from .ropedata import RopeTests, load_rope_tests
 from .linear import (LinearModel, Linearizer, ModalTable, OperatingPoint, complex_stiffness,
                      equilibrium, linearize, modes, natural_period_from_stiffness)
 from .sdof import sdof_sls_model
+from .case import Case, load_case
 from .design import FitResult, TauSelection, fit_all, fit_sls, fit_wiechert, select_tau
 
 __version__ = "0.1.0"
@@ -23,5 +24,5 @@ __all__ = [
     "select_tau", "TauSelection", "fit_sls", "fit_wiechert", "fit_all", "FitResult",
     "load_rope_tests", "RopeTests", "equilibrium", "linearize", "modes", "complex_stiffness",
     "natural_period_from_stiffness", "OperatingPoint", "LinearModel", "ModalTable", "Linearizer",
-    "sdof_sls_model", "CaseError", "ModelError", "SolverError", "SymmoorError", "__version__",
+    "sdof_sls_model", "Case", "load_case", "CaseError", "ModelError", "SolverError", "SymmoorError", "__version__",
 ]

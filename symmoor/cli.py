@@ -89,8 +89,10 @@ def build_parser() -> argparse.ArgumentParser:
     mat.add_argument("--out", default="results/material", help="output folder")
     mat.set_defaults(func=_material)
     from .design import add_tau_command
+    from .spar_linear import add_linearize_command
 
     add_tau_command(sub)
+    add_linearize_command(sub)
     return ap
 
 
