@@ -69,7 +69,7 @@ def main(quick: bool = False, outdir: str | Path | None = None) -> dict:
         smb = StormModel(case, sb, sm.parts, sm.dae, sm.options, sm.build_s)
         broken[tb] = smb.run("sls", 1, log)
     summary = summarise(sm, runs)
-    rows = checks(summary, runs, transient) + break_rows(intact["sls"], broken, t_breaks[1])
+    rows = checks(summary, runs, transient, sm.parts.tables) + break_rows(intact["sls"], broken, t_breaks[1])
     summary["broken_line9_sls"] = {f"{tb:g}": {"tension_1_max": float(r.series["tension_1"].max()),
                                              "surge_min": float(r.series["surge"].min())}
                                   for tb, r in broken.items()}
@@ -93,7 +93,7 @@ def main(quick: bool = False, outdir: str | Path | None = None) -> dict:
                                  title="Fig 21: surge, line #9 broken (SLS)"))
         summary["figures"] = [p.name for p in figs]
         write_json(tmp / "summary.json", summary)
-        write_report(tmp / "report.md", summary, sm, runs, extra_rows=rows[len(checks(summary, runs, transient)):])
+        write_report(tmp / "report.md", summary, sm, runs, extra_rows=rows[len(checks(summary, runs, transient, sm.parts.tables)):])
     print(f"study written to {outdir}")
     for r in rows:
         print(f"- {r['claim']}: {r['ours']} -> {r['verdict']}")

@@ -15,14 +15,29 @@ from .units import FT, KIP, LBF
 __all__ = ["write_report", "checks", "slope"]
 
 
-def slope(run, transient: float) -> float:
-    """Least-squares slope d(mooring Fx)/d(surge) of a run's points after ``transient`` [N/m]."""
+def slope(run, transient: float, highpass: float | None = None, z_fairlead: float = 0.0) -> float:
+    """Least-squares slope d(mooring Fx)/d(surge) of a run's points after ``transient`` [N/m].
+
+    ``highpass`` [s]: first subtract from both series their centred moving average over this
+    window, so that the slope is that of the motion faster than the window (the dynamic
+    stiffness), not of the slow creep and drift. ``z_fairlead`` [m]: regress on the fairleads'
+    horizontal motion ``surge + z_fairlead * pitch`` rather than on surge (pitch moves the
+    fairleads, 300 ft below the still-water line, by tens of feet; the paper's Fig 17 is of a
+    surge-only model).
+    """
     keep = run.t >= transient
-    x, f = run.series["surge"][keep], run.series["mooring_fx"][keep]
+    x = run.series["surge"][keep] + z_fairlead * run.series.get("pitch", 0.0 * run.t)[keep]
+    f = run.series["mooring_fx"][keep]
+    if highpass:
+        n = max(1, int(round(highpass / (run.t[1] - run.t[0]))))
+        ker = np.ones(n) / n
+        x = x - np.convolve(x, ker, mode="same")
+        f = f - np.convolve(f, ker, mode="same")
+        x, f = x[n:-n], f[n:-n]
     return float(np.polyfit(x, f, 1)[0])
 
 
-def checks(summary: dict, runs, transient: float) -> list[dict]:
+def checks(summary: dict, runs, transient: float, tables=None) -> list[dict]:
     """The paper's claims (digest section 6 / issue 4 item 7) against the runs.
 
     Returns rows ``{"claim", "paper", "ours", "verdict"}``.
@@ -58,16 +73,35 @@ def checks(summary: dict, runs, transient: float) -> list[dict]:
                          "paper": "close to storm (Figs 18, 19)",
                          "ours": f"static {s / u:.2f}, storm {st / u:.2f}, sls {sl / u:.2f} {f}",
                          "verdict": "holds" if closer else "does not hold"})
-    if have("static", "storm"):
+    if have("static", "storm") and tables is not None:
+        from .mooring import restoring_curve
+
         rs = {r.model: r for r in runs if r.seed == runs[0].seed}
-        k_static, k_storm = slope(rs["static"], transient), slope(rs["storm"], transient)
-        ratio = k_storm / k_static
-        rows.append({"claim": "storm/static global slope of Fx vs surge (Fig 17 data) 2.3 +- 0.1",
+        x0 = M["sls"]["surge"]["mean"] if "sls" in M else M["static"]["surge"]["mean"]
+        dx = 0.5
+        k = {m: float(np.diff(restoring_curve(np.array([x0 - dx, x0 + dx]), m, tables))[0] / (2 * dx))
+             for m in ("static", "storm")}
+        ratio = k["storm"] / k["static"]
+        rows.append({"claim": "storm/static global slope of Fx vs surge (Fig 17) 2.3 +- 0.1",
                      "paper": "about 2.3 (= 30/13)",
-                     "ours": f"{ratio:.2f} ({-k_storm / (LBF / FT):.0f} vs {-k_static / (LBF / FT):.0f} lb/ft)",
+                     "ours": f"{ratio:.2f} at the mean offset {x0 / FT:.0f} ft ({-k['storm'] / (LBF / FT):.0f} "
+                             f"vs {-k['static'] / (LBF / FT):.0f} lb/ft)",
                      "verdict": "holds" if abs(ratio - 2.3) <= 0.1 else
-                     "does not hold: the lumped model scales tension changes by r0 but not the "
-                     "change of line direction, so the global slope is below r0"})
+                     "does not hold: the lumped model scales each line's tension change by r0 = 2.31 "
+                     "but not the change of its direction (geometric stiffness), so the global "
+                     "slope ratio is below r0 and falls with offset"})
+        if "sls" in rs:
+            hp = 5 * 120.0
+            zf = float(tables[0].line.fairlead_body[2])
+            k_sls = slope(rs["sls"], transient, highpass=hp, z_fairlead=zf)
+            rows.append({"claim": "viscoelastic Fx-surge cloud runs parallel to the storm curve",
+                         "paper": "parallel to storm (Fig 17)",
+                         "ours": f"dynamic slope of Fx on the fairleads' x motion (faster than {hp:.0f} s) "
+                                 f"{-k_sls / (LBF / FT):.0f} lb/ft "
+                                 f"= {k_sls / k['storm']:.2f} x storm, {k_sls / k['static']:.2f} x static "
+                                 f"(local slopes at {x0 / FT:.0f} ft)",
+                         "verdict": "holds" if abs(k_sls / k["storm"] - 1) < abs(k_sls / k["static"] - 1)
+                         else "does not hold"})
     if have("sls", "dual"):
         a, b = M["sls"]["surge"]["min"], M["dual"]["surge"]["min"]
         rows.append({"claim": "viscoelastic extreme surge 1.5 % larger than dual-stiffness",
@@ -98,7 +132,7 @@ def write_report(path: Path, summary: dict, sm, runs, extra_rows=()) -> None:
         su, t1 = st["surge"], st["tension_1"]
         lines.append(f"| {m} | {su['mean'] / FT:.1f} | {su['std'] / FT:.2f} | {su['min'] / FT:.1f} | "
                      f"{t1['mean'] / KIP:.0f} | {t1['std'] / KIP:.1f} | {t1['max'] / KIP:.0f} |")
-    rows = checks(summary, runs, s.transient) + list(extra_rows)
+    rows = checks(summary, runs, s.transient, sm.parts.tables) + list(extra_rows)
     if rows:
         lines += ["", "## The paper's statements checked", "",
                   "| statement | paper | ours | verdict |", "|---|---|---|---|"]
