@@ -2,7 +2,7 @@
 
 Run from the repository root::
 
-    /work/venv/bin/python benchmarks/storm.py                 # full (about 8-10 minutes)
+    /work/venv/bin/python benchmarks/storm.py                 # full (about 6-10 minutes)
     /work/venv/bin/python benchmarks/storm.py --quick         # 600 s runs, smoke test
 
 Figures (the last printed line is one JSON object of them):
@@ -19,6 +19,8 @@ Figures (the last printed line is one JSON object of them):
   same output grid (``t_eval``). Its right-hand side is checked against ``dae.f`` at random
   states and times, and its surge record against IDAS's; the accuracy of both is measured
   against an IDAS reference at rtol = atol = 1e-8 over the whole run.
+* restarts: the first 600 s once more in one IDAS call (model without forcing window) to show
+  what the restart at every 25 s chunk costs in steps and Jacobians.
 * 8 seeds on the 2 cores: sequential vs a fork pool of 2 workers started after the compiled
   run (the workers reuse the compiled integrator), ``OPENBLAS_NUM_THREADS=1``.
 """
@@ -100,11 +102,15 @@ def idas_figures(label, res, first, total):
 
 
 def seed_job(seed: int) -> dict:
-    """One seed's run in the current process (sequential or a forked worker)."""
-    tic = time.perf_counter()
+    """One seed's run in the current process (sequential or a forked worker).
+
+    ``cpu`` is this process's CPU time for the job: ``cpu / elapsed`` well below 1 means the
+    process waited for a core (the machine is shared)."""
+    tic, cpu = time.perf_counter(), time.process_time()
     res, _, _ = run_idas(_G["dae"], _G["parts"], seed, _G["seed_duration"], _G["options"])
     s = res["hull.surge"]
     return {"seed": seed, "elapsed": time.perf_counter() - tic, "wall_s": res.wall_s,
+            "cpu": time.process_time() - cpu,
             "steps": int(res.stats["nsteps"]), "surge_mean": float(s.mean()),
             "surge_std": float(s.std()), "surge_last": float(s[-1]), "pid": os.getpid()}
 
@@ -137,11 +143,26 @@ def compare_rhs(dae, parts, base, seed, n=300):
     return worst_rel, worst_nom
 
 
-def run_baseline(base, duration, method, atol_vec):
+def compare_splines(parts, base, n=20000):
+    """Largest relative difference of H and V between CasADi's bspline and scipy's spline."""
+    rng = np.random.default_rng(7)
+    worst = 0.0
+    for sH, sV, idx in base.splines:
+        t = parts.tables[int(idx[0])]
+        r = rng.uniform(t.r[0], t.r[-1], n)
+        h = rng.uniform(t.h[0], t.h[-1], n)
+        H, V = t.forces(r, h)
+        scale = np.hypot(H, V)
+        worst = max(worst, float(np.max(np.abs(H - sH.ev(r, h)) / scale)),
+                    float(np.max(np.abs(V - sV.ev(r, h)) / scale)))
+    return worst
+
+
+def run_baseline(base, duration, method, atol_vec, rtol=RTOL):
     t = np.arange(0.0, duration + 0.5 * DT_OUT, DT_OUT)
     tic = time.perf_counter()
-    sol = solve_ivp(base, (0.0, t[-1]), base.x0(), method=method, t_eval=t, rtol=RTOL,
-                    atol=atol_vec)
+    sol = solve_ivp(base, (0.0, t[-1]), base.x0(), method=method, t_eval=t, rtol=rtol,
+                    atol=atol_vec * rtol / RTOL)
     wall = time.perf_counter() - tic
     if not sol.success:
         raise RuntimeError(f"solve_ivp {method} failed: {sol.message}")
@@ -155,6 +176,8 @@ def main(argv=None) -> dict:
     ap.add_argument("--seed-duration", type=float, default=None,
                     help="run length of each of the 8 seeds [s] (default: --duration)")
     ap.add_argument("--no-o0", action="store_true", help="skip the -O0 compile")
+    ap.add_argument("--no-restart-study", action="store_true",
+                    help="skip the one-chunk run that measures the cost of the 25 s restarts")
     args = ap.parse_args(argv)
     duration = args.duration or (600.0 if args.quick else 10800.0)
     seed_duration = args.seed_duration or duration
@@ -239,6 +262,27 @@ def main(argv=None) -> dict:
         if line.strip() and ("{" in line or "/" in line) and "ncalls" not in line:
             print("   " + line.strip()[:150])
     del rp
+    if not args.no_restart_study:
+        # the same equations without a forcing window, integrated in one chunk: what the IDAS
+        # restarts every CHUNK_SPAN cost (steps, Jacobians)
+        span = min(duration, 600.0)
+        p1 = symmoor.model.build_parts(case, span, window=None)
+        d1 = symmoor.model.spar_model(case, "sls", parts=p1)
+        t1 = np.arange(0.0, span + 0.5 * DT_OUT, DT_OUT)
+        tic = time.perf_counter()
+        r1 = simulate(d1, t1, rtol=RTOL, atol=ATOL, options=jit("-O0"), chunk_steps=len(t1))
+        el = time.perf_counter() - tic
+        rc, _, _ = run_idas(dae, parts, seed, span, jit("-O0"))
+        d_s = float(np.max(np.abs(r1["hull.surge"] - rc["hull.surge"])))
+        print(f"  restarts: first {span:g} s in one IDAS call (no window, -O0, {el:.1f} s incl. "
+              f"compile): {r1.stats['nsteps']} steps, {r1.stats['n_call_jacF']} Jacobians vs "
+              f"{rc.stats['nsteps']} steps, {rc.stats['n_call_jacF']} Jacobians in "
+              f"{int(span / CHUNK_SPAN)} chunks of {CHUNK_SPAN:g} s (max surge difference "
+              f"{d_s:.1e} m)")
+        out.update(one_chunk_steps=int(r1.stats["nsteps"]), one_chunk_jac=int(r1.stats["n_call_jacF"]),
+                   chunked_steps=int(rc.stats["nsteps"]), chunked_jac=int(rc.stats["n_call_jacF"]),
+                   restart_study_span_s=span)
+        del r1, rc, d1, p1
 
     # ---- baseline: numpy + solve_ivp ----------------------------------------------------------
     print("\n-- baseline: numpy right-hand side + scipy.integrate.solve_ivp")
@@ -246,6 +290,10 @@ def main(argv=None) -> dict:
     base = NumpySpar(case, parts, seed, dae.names["x"])
     print(f"  setup (splines, tables) {time.perf_counter() - tic:.3f} s")
     rel, relnom = compare_rhs(dae, parts, base, seed)
+    sp_diff = compare_splines(parts, base)
+    print(f"  line tables: CasADi bspline vs scipy RectBivariateSpline (s = 0) at 20,000 random "
+          f"(r, h) in the grid: max |difference| / T = {sp_diff:.1e}")
+    out["spline_rel_diff"] = sp_diff
     xs = base.x0()
     tic = time.perf_counter()
     for k in range(2000):
@@ -270,6 +318,13 @@ def main(argv=None) -> dict:
                     f"baseline_{method}_max_surge_diff_m": d_idas,
                     f"baseline_{method}_max_surge_err_m": d_ref})
         del sol
+    # a looser RK45 to bracket the accuracy of IDAS at 1e-6 (equal-accuracy comparison)
+    sol, wall = run_baseline(base, duration, "RK45", atol_vec, rtol=1e-5)
+    d_ref = float(np.max(np.abs(sol.y[i_s] - surge_ref)))
+    print(f"  RK45 at rtol = 1e-5 (atol scaled alike): wall {wall:7.2f} s, RHS evals {sol.nfev}; "
+          f"max |surge - IDAS(1e-8)| = {d_ref:.2e} m  (IDAS at 1e-6: {err_idas:.2e} m)")
+    out.update(baseline_RK45_1e5_wall_s=wall, baseline_RK45_1e5_max_surge_err_m=d_ref)
+    del sol
     best = min(walls, key=walls.get)
     out.update(baseline_method=best, baseline_wall_s=walls[best],
                baseline_max_surge_diff_m=out[f"baseline_{best}_max_surge_diff_m"],
@@ -305,17 +360,24 @@ def main(argv=None) -> dict:
     print("  per seed (sequential): " + ", ".join(f"{r['seed']}: {r['elapsed']:.2f} s "
                                                   f"(surge {r['surge_mean']:.1f} +- {r['surge_std']:.1f} m)"
                                                   for r in seq))
+    cpu_share = sum(r["cpu"] for r in par) / sum(r["elapsed"] for r in par)
+    cpu_seq = sum(r["cpu"] for r in seq) / sum(r["elapsed"] for r in seq)
+    print(f"  CPU share of the running job (process CPU time / elapsed): sequential {cpu_seq:.2f}, "
+          f"parallel workers {cpu_share:.2f} (1.0 = a core of its own; less = waiting for a core "
+          f"held by other processes); load average now {os.getloadavg()[0]:.2f}")
+    out.update(seeds8_cpu_share_seq=cpu_seq, seeds8_cpu_share_par=cpu_share)
     out.update(seeds8_duration_s=seed_duration, seeds8_sequential_s=t_seq, seeds8_parallel_s=t_par,
                seeds8_speedup=t_seq / t_par, seeds8_identical=same,
-               load_average_end=os.getloadavg()[0], peak_mem_mib=max(out["peak_mem_mib"], peak_mib()))
+               load_average_end=os.getloadavg()[0], peak_mem_end_mib=peak_mib())
 
     print("\n-- summary")
     print(f"  build {build_s:.2f} s | compile (first chunk) {first:.1f} s (-O1)"
           + (f", {out['O0_compile_s']:.1f} s (-O0)" if "O0_compile_s" in out else "")
           + f" | IDAS {out['wall_s']:.2f} s, {out['steps']} steps, {out['rhs_evals']} residuals | "
           f"baseline {best} {walls[best]:.1f} s ({out['speedup_vs_baseline']:.0f}x) | "
-          f"8 seeds {out['seeds8_speedup']:.2f}x | peak {out['peak_mem_mib']:.0f} MiB")
-    figures = {k: (round(v, 6) if isinstance(v, float) else v) for k, v in out.items()}
+          f"8 seeds {out['seeds8_speedup']:.2f}x | peak {out['peak_mem_mib']:.0f} MiB after the "
+          f"run ({out['peak_mem_end_mib']:.0f} MiB at the end, baseline and studies included)")
+    figures = {k: (float(f"{v:.6g}") if isinstance(v, float) else v) for k, v in out.items()}
     first_keys = ["wall_s", "steps", "rhs_evals", "build_s", "baseline_wall_s",
                   "speedup_vs_baseline", "seeds8_speedup"]
     figures = {**{k: figures[k] for k in first_keys}, **{k: v for k, v in figures.items()
