@@ -2,7 +2,7 @@
 
 Run from the repository root::
 
-    /work/venv/bin/python benchmarks/storm.py                 # full (about 6-10 minutes)
+    /work/venv/bin/python benchmarks/storm.py                 # full (about 3.5 minutes)
     /work/venv/bin/python benchmarks/storm.py --quick         # 600 s runs, smoke test
 
 Figures (the last printed line is one JSON object of them):
@@ -325,6 +325,14 @@ def main(argv=None) -> dict:
           f"max |surge - IDAS(1e-8)| = {d_ref:.2e} m  (IDAS at 1e-6: {err_idas:.2e} m)")
     out.update(baseline_RK45_1e5_wall_s=wall, baseline_RK45_1e5_max_surge_err_m=d_ref)
     del sol
+    # RK45 wall time at IDAS's error, log-log interpolated between rtol 1e-5 and 1e-6
+    e5, e6 = d_ref, out["baseline_RK45_max_surge_err_m"]
+    w5, w6 = wall, walls["RK45"]
+    if e6 < err_idas < e5:
+        w_eq = w5 * (w6 / w5) ** (np.log(e5 / err_idas) / np.log(e5 / e6))
+        out.update(baseline_equal_accuracy_wall_s=w_eq, speedup_equal_accuracy=w_eq / out["wall_s"])
+        print(f"  RK45 at IDAS's error {err_idas:.2e} m (log-log interpolation): {w_eq:.2f} s -> "
+              f"{w_eq / out['wall_s']:.1f}x on IDAS wall_s")
     best = min(walls, key=walls.get)
     out.update(baseline_method=best, baseline_wall_s=walls[best],
                baseline_max_surge_diff_m=out[f"baseline_{best}_max_surge_diff_m"],
@@ -332,7 +340,7 @@ def main(argv=None) -> dict:
                speedup_vs_baseline_simulate=walls[best] / out["rerun_simulate_s"],
                speedup_vs_baseline_incl_compile=walls[best] / out["simulate_s"])
     print(f"  faster baseline {best}: {walls[best]:.2f} s -> symmoor is "
-          f"{out['speedup_vs_baseline']:.0f}x faster on IDAS wall_s, "
+          f"{out['speedup_vs_baseline']:.1f}x faster on IDAS wall_s, "
           f"{out['speedup_vs_baseline_simulate']:.1f}x on the whole simulate call (compiled), "
           f"{out['speedup_vs_baseline_incl_compile']:.1f}x including build of the integrator and "
           f"compilation")
@@ -374,7 +382,7 @@ def main(argv=None) -> dict:
     print(f"  build {build_s:.2f} s | compile (first chunk) {first:.1f} s (-O1)"
           + (f", {out['O0_compile_s']:.1f} s (-O0)" if "O0_compile_s" in out else "")
           + f" | IDAS {out['wall_s']:.2f} s, {out['steps']} steps, {out['rhs_evals']} residuals | "
-          f"baseline {best} {walls[best]:.1f} s ({out['speedup_vs_baseline']:.0f}x) | "
+          f"baseline {best} {walls[best]:.1f} s ({out['speedup_vs_baseline']:.1f}x) | "
           f"8 seeds {out['seeds8_speedup']:.2f}x | peak {out['peak_mem_mib']:.0f} MiB after the "
           f"run ({out['peak_mem_end_mib']:.0f} MiB at the end, baseline and studies included)")
     figures = {k: (float(f"{v:.6g}") if isinstance(v, float) else v) for k, v in out.items()}
