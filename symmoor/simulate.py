@@ -200,34 +200,34 @@ def _chunk_integrator(dae: Dae, rel_grid: np.ndarray, u_mode: str, opts: Mapping
 _OUT_CHUNK = 128
 
 
-def _output_map(dae: Dae, jit_opts: Mapping | None = None) -> ca.Function:
-    """``out`` over a chunk of times with one shared parameter vector (not replicated)."""
-    key = ("out", id(dae), repr(sorted((jit_opts or {}).items())))
+def _output_map(dae: Dae, jit_opts: Mapping | None = None, size: int = _OUT_CHUNK) -> ca.Function:
+    """``out`` over ``size`` times with one shared parameter vector (not replicated)."""
+    key = ("out", id(dae), size, repr(sorted((jit_opts or {}).items())))
     hit = _CACHE.get(key)
     if hit is not None and hit[0] is dae:
         return hit[1]
     s = dae.symbols()
     g = ca.Function("out", [s["x"], s["z"], s["p"], s["u"], s["t"]], [s["out"]])
-    gm = g.map("out_map", "serial", _OUT_CHUNK, [2], [])
+    gm = g.map("out_map", "serial", size, [2], [])
     if jit_opts:
         X, Zs, P, Us, T = (ca.MX.sym(n, *sh) for n, sh in
-                           (("x", (dae.size("x"), _OUT_CHUNK)), ("z", (dae.size("z"), _OUT_CHUNK)),
-                            ("p", (dae.size("p"), 1)), ("u", (dae.size("u"), _OUT_CHUNK)),
-                            ("t", (1, _OUT_CHUNK))))
+                           (("x", (dae.size("x"), size)), ("z", (dae.size("z"), size)),
+                            ("p", (dae.size("p"), 1)), ("u", (dae.size("u"), size)),
+                            ("t", (1, size))))
         gm = ca.Function("out_map_jit", [X, Zs, P, Us, T], [gm(X, Zs, P, Us, T)], dict(jit_opts))
     _CACHE[key] = (dae, gm)
     return gm
 
 
 def evaluate_outputs(dae: Dae, X: np.ndarray, Z: np.ndarray, p: np.ndarray, U: np.ndarray,
-                     t: np.ndarray, jit_opts: Mapping | None = None) -> np.ndarray:
+                     t: np.ndarray, jit_opts: Mapping | None = None, size: int = _OUT_CHUNK) -> np.ndarray:
     """Outputs ``(n, nout)`` at the rows of states ``X``, ``Z``, inputs ``U`` and times ``t``,
     with one parameter vector ``p`` (passed once per chunk of times, never replicated)."""
     n = len(t)
     if n == 0 or dae.size("out") == 0:
         return np.zeros((n, dae.size("out")))
-    gm = _output_map(dae, jit_opts)
-    pad = (-n) % _OUT_CHUNK
+    gm = _output_map(dae, jit_opts, size)
+    pad = (-n) % size
 
     def padded(A, width):
         A = np.asarray(A, float).reshape(n, width)
@@ -236,8 +236,8 @@ def evaluate_outputs(dae: Dae, X: np.ndarray, Z: np.ndarray, p: np.ndarray, U: n
     Xp, Zp, Up = padded(X, dae.size("x")), padded(Z, dae.size("z")), padded(U, dae.size("u"))
     tp = padded(t, 1)
     res = []
-    for j in range(0, n + pad, _OUT_CHUNK):
-        sl = slice(j, j + _OUT_CHUNK)
+    for j in range(0, n + pad, size):
+        sl = slice(j, j + size)
         res.append(np.asarray(gm(Xp[sl].T, Zp[sl].T, p, Up[sl].T, tp[sl].T)).T)
     return np.vstack(res)[:n]
 
@@ -387,7 +387,8 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
                 Z[-1] = consistent_z(dae, X[-1], pc, U[-1], t[-1], Z[-1])
             # outputs of this chunk with the parameters in force (a switch at t[j0] included)
             sl = slice(j0, j1 + 1)
-            out[sl] = evaluate_outputs(dae, X[sl], Z[sl], pc, U[sl], t[sl], jit_opts)
+            out[sl] = evaluate_outputs(dae, X[sl], Z[sl], pc, U[sl], t[sl], jit_opts,
+                                       size=min(chunk_steps + 1, _OUT_CHUNK))
             if progress is not None:
                 progress(float(grid[-1]))
 
