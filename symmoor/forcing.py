@@ -214,6 +214,7 @@ class Forcing:
     _basis: _Basis = field(repr=False)
     n_window: int | None = None
     t_window: ca.MX | None = field(default=None, repr=False)
+    _cache: dict = field(default_factory=dict, repr=False)
 
     @property
     def window(self) -> float | None:
@@ -293,9 +294,29 @@ class Forcing:
         if key not in self.symbols:
             raise ModelError(f"forcing {self.name!r} has no channel {key!r}; "
                              f"known: {', '.join(self.channels)}")
-        n = self.n if self.n_window is None else self.n_window
-        v = hermite_lookup(time(), self.symbols[key], self.dt, n, self._basis)
+        v = self._all_channels()[self.channels.index(key)]
         return v * self.ramp if ramped else v
+
+    def _all_channels(self) -> ca.MX:
+        """Every channel at ``t``, through one call of a look-up Function.
+
+        A call node keeps the look-ups out of derivative propagation with respect to the
+        states (they depend on t and the tables only): inlined, every Jacobian of the model
+        also swept the tables' entries, which made an IDAS Jacobian cost grow with the table
+        size (120 us vs 3 us per residual at 6,500 table entries)."""
+        cached = self._cache.get("all")
+        if cached is None:
+            n = self.n if self.n_window is None else self.n_window
+            t_s = ca.MX.sym("t")
+            tw = ca.MX.sym("t_window")
+            datas = [ca.MX.sym(q, self.symbols[q].numel()) for q in self.channels]
+            b = _basis(t_s - tw, self.dt, n)
+            vals = ca.vertcat(*[hermite_lookup(t_s - tw, d, self.dt, n, b) for d in datas])
+            fn = ca.Function(f"{self.name}_lookup", [t_s, tw, *datas], [vals])
+            t_w = self.t_window if self.t_window is not None else ca.MX(0.0)
+            cached = fn(time(), t_w, *[self.symbols[q] for q in self.channels])
+            self._cache["all"] = cached
+        return cached
 
     def strip_velocity(self, j: int) -> ca.MX:
         """Wave particle velocity along the heading at strip ``j`` [m/s] (ramped)."""
