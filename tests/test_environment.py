@@ -36,7 +36,12 @@ def small_geometry() -> ForcingGeometry:
 def lookup_function(f, key):
     """Function (t, table of ``key``) -> channel value, and the build seed's table."""
     blk = f.block()
-    return ca.Function("c", [time(), blk.p[key]], [f.channel(key)]), blk.values[key]
+    others = [v for k, v in blk.p.items() if k != key]
+    rest = [ca.DM(blk.values[k]) for k in blk.p if k != key]
+    g = ca.Function("g", [time(), blk.p[key], *others], [f.channel(key)])
+    t, table = ca.MX.sym("t"), ca.MX.sym("table", blk.p[key].numel())
+    # the other channels' tables enter as constants: c depends on t and its own table only
+    return ca.Function("c", [t, table], [g(t, table, *rest)]), blk.values[key]
 
 
 def test_jonswap_closed_forms():
