@@ -24,24 +24,32 @@ from symmoor.storm import Break, StormModel, run_storm, summarise
 from symmoor.units import FT, KIP, LBF
 
 
-def break_rows(intact, broken: dict, t_first: float) -> list[dict]:
-    """Checklist rows of the broken-line study (digest section 6, Figs 20-21)."""
-    peak = {tb: float(r.series["tension_1"].max()) for tb, r in broken.items()}
-    surge = {tb: float(r.series["surge"].min()) for tb, r in broken.items()}
+def break_rows(intact, broken: dict, t_first: float, window=(2000.0, 2800.0)) -> list[dict]:
+    """Checklist rows of the broken-line study (digest section 6, Figs 20-21).
+
+    Peaks are taken in ``window`` [s] around the mid-storm breaks (the paper's Fig 20(b)
+    zoom): later in the run the broken cases forget how the line was lost (the rope memory
+    fades within ~10 tau) and share the same extremes.
+    """
+    def in_win(r):
+        return (r.t >= window[0]) & (r.t <= window[1])
+
+    peak = {tb: float(r.series["tension_1"][in_win(r)].max()) for tb, r in broken.items()}
+    surge = {tb: float(r.series["surge"][in_win(r)].min()) for tb, r in broken.items()}
     rows = []
     mid = [tb for tb in broken if tb > 0]
     if 0.0 in broken and mid:
         worst = max(mid, key=lambda tb: peak[tb])
         rows.append({"claim": "largest line-1 tension for the mid-storm break at 2350 s, about 5 % "
                               "above line 9 removed from t = 0",
-                     "paper": "2350 s, +5 % (Fig 20)",
+                     "paper": f"2350 s, +5 % (Fig 20(b), {window[0]:g}-{window[1]:g} s)",
                      "ours": "; ".join(f"break {tb:g} s: {peak[tb] / KIP:.0f} kips" for tb in broken)
                              + f"; largest mid-storm {worst:g} s, {100 * (peak[worst] / peak[0.0] - 1):+.1f} % vs t = 0",
                      "verdict": "holds" if worst == t_first and 0.0 < peak[worst] / peak[0.0] - 1 <= 0.10
                      else "does not hold"})
         rows.append({"claim": "maximum surge smaller with the transient modelled (break 2350 s) than "
                               "with the line missing from the start",
-                     "paper": "smaller (Fig 21)",
+                     "paper": f"smaller (Fig 21; extremes in {window[0]:g}-{window[1]:g} s)",
                      "ours": f"{surge[t_first] / FT:.1f} ft vs {surge[0.0] / FT:.1f} ft",
                      "verdict": "holds" if abs(surge[t_first]) < abs(surge[0.0]) else "does not hold"})
     t_pk = float(intact.t[np.argmax(intact.series["tension_1"])])
@@ -69,9 +77,14 @@ def main(quick: bool = False, outdir: str | Path | None = None) -> dict:
         smb = StormModel(case, sb, sm.parts, sm.dae, sm.options, sm.build_s)
         broken[tb] = smb.run("sls", 1, log)
     summary = summarise(sm, runs)
-    rows = checks(summary, runs, transient, sm.parts.tables) + break_rows(intact["sls"], broken, t_breaks[1])
+    window = (200.0, duration) if quick else (2000.0, 2800.0)
+    rows = checks(summary, runs, transient, sm.parts.tables) + break_rows(intact["sls"], broken,
+                                                                          t_breaks[1], window)
     summary["broken_line9_sls"] = {f"{tb:g}": {"tension_1_max": float(r.series["tension_1"].max()),
-                                             "surge_min": float(r.series["surge"].min())}
+                                             "surge_min": float(r.series["surge"].min()),
+                                             "tension_1_max_in_window": float(
+                                                 r.series["tension_1"][(r.t >= window[0]) & (r.t <= window[1])].max()),
+                                             "window_s": list(window)}
                                   for tb, r in broken.items()}
     summary["checklist"] = rows
     from symmoor.plots.storm import storm_figures
