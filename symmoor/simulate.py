@@ -187,7 +187,9 @@ def _chunk_integrator(dae: Dae, rel_grid: np.ndarray, u_mode: str, opts: Mapping
     if u_mode == "linear":
         u_in = ca.MX.sym("u_aug", 2 * nu + 1)
         u_of_t = u_in[:nu] + (t0 + t_loc - u_in[2 * nu]) * u_in[nu:2 * nu]
-    ode, alg, _ = dae.f(s["x"], s["z"], s["p"], u_of_t, t0 + t_loc)
+    # inlined (always_inline): a call node would make every Jacobian evaluate the dense
+    # derivative block with respect to all parameters (the forcing tables)
+    ode, alg, _ = dae.f.call([s["x"], s["z"], s["p"], u_of_t, t0 + t_loc], True, False)
     d = {"x": s["x"], "z": s["z"], "p": ca.vertcat(s["p"], t0), "u": u_in, "t": t_loc,
          "ode": ode, "alg": alg}
     F = ca.integrator(f"{dae.name}_idas", "idas", d, 0.0, list(rel_grid[1:]), dict(opts))
