@@ -1,0 +1,131 @@
+"""Cross-check of the single-segment catenary against NREL's MoorPy (``moorpy.Catenary.catenary``).
+
+Run with ``pip install moorpy`` then ``python -m pytest -m crosscheck``. The tests are excluded
+from the default run (``-m 'not studies and not crosscheck'`` in pyproject.toml) and they FAIL,
+not skip, when MoorPy is missing: ``moorpy`` is imported inside each test body, not at module
+level, so that the default run (which deselects them) still collects this file without it.
+
+MoorPy's conventions (moorpy 1.3.0, ``Catenary.py``): ``catenary(XF, ZF, L, EA, W, CB=0, ...,
+Tol=1e-6)`` returns ``(FxA, FzA, FxB, FzB, info)``, the forces of the line on its end A (the
+anchor) and end B (the fairlead), horizontal positive from A to B and vertical positive up. So
+``FxA = H_anchor``, ``FzA = V_anchor``, ``FxB = -H_fairlead``, ``FzB = -V_fairlead`` in
+symmoor's convention (fairlead tension pulling toward the anchor and down). ``CB >= 0`` is the
+seabed friction coefficient with end A on the seabed, as in symmoor; ``info["LBot"]`` is the
+unstretched length on the seabed and ``info["ProfileType"]`` is 1 (fully suspended), 2
+(grounded, anchor tension > 0) or 3 (grounded, friction takes all the tension before the
+anchor). ``Tol`` is an absolute error on the fairlead position [m], not on the forces.
+
+Tolerance: MoorPy stops once its position residual is below ``Tol`` (1e-6 m by default, used
+here as shipped), so its forces are within about ``|K| Tol`` of the exact solution, ``K`` the
+fairlead stiffness matrix [N/m]; symmoor converges to 1e-12 of the line length. Each force is
+compared with ``|dF| <= 10 |K|_2 Tol + 1e-9 T`` (``T`` the fairlead tension); over these cases the
+bound is 7e-9 to 5e-7 of ``T``. Measured (moorpy 1.3.0): the largest difference is 1.2e-10 T
+(a slack polyester line), everything else at or near round-off; see docs/catenary.md.
+"""
+
+import numpy as np
+import pytest
+
+from symmoor.catenary import solve_segment
+
+pytestmark = pytest.mark.crosscheck
+
+#: MoorPy's default position tolerance [m]
+TOL_MOORPY = 1e-6
+#: round-off floor of the comparison, relative to the fairlead tension [-]
+RTOL_FLOOR = 1e-9
+
+DEPTH = 2194.6                                   # water depth of the paper case [m]
+CHAIN = {"EA": 1.38e9, "w": 2740.0}              # 127 mm studless chain
+POLY = {"EA": 13 * 17.466e6, "w": 130.0}         # 254 mm polyester, static stiffness 13 MBL
+
+# (id, material, span_x [m], span_z [m], length [m], cb [-], expected MoorPy ProfileType)
+CASES = [
+    ("chain-grounded", CHAIN, 800.0, DEPTH, 2600.0, 0.0, 2),
+    ("chain-grounded-cb0.5", CHAIN, 800.0, DEPTH, 2600.0, 0.5, 2),
+    ("chain-grounded-cb1-anchor0", CHAIN, 800.0, DEPTH, 2600.0, 1.0, 3),
+    ("chain-grounded-long", CHAIN, 1600.0, DEPTH, 3000.0, 0.0, 2),
+    ("chain-grounded-long-cb1", CHAIN, 1600.0, DEPTH, 3000.0, 1.0, 2),
+    ("chain-grounded-1100m-cb0.5-anchor0", CHAIN, 2000.0, DEPTH, 3600.0, 0.5, 3),
+    ("chain-near-vertical", CHAIN, 100.0, DEPTH, 2230.0, 0.0, 2),
+    ("chain-suspended", CHAIN, 1200.0, DEPTH, 2600.0, 0.0, 1),
+    ("chain-suspended-cb-unused", CHAIN, 2000.0, DEPTH, 3000.0, 0.5, 1),
+    ("chain-suspended-steep", CHAIN, 1000.0, DEPTH, 2420.0, 0.0, 1),
+    ("chain-taut-4.7pct", CHAIN, 1600.0, DEPTH, 2600.0, 0.0, 1),
+    ("chain-shallow-mostly-grounded", CHAIN, 850.0, 200.0, 1000.0, 0.0, 2),
+    ("chain-shallow-mostly-grounded-cb1", CHAIN, 850.0, 200.0, 1000.0, 1.0, 3),
+    ("chain-shallow-tight", CHAIN, 970.0, 200.0, 1000.0, 0.0, 2),
+    ("poly-grounded", POLY, 800.0, DEPTH, 2600.0, 0.0, 2),
+    ("poly-grounded-cb0.5", POLY, 800.0, DEPTH, 2600.0, 0.5, 2),
+    ("poly-grounded-cb1-anchor0", POLY, 800.0, DEPTH, 2600.0, 1.0, 3),
+    ("poly-grounded-long-cb0.6", POLY, 1600.0, DEPTH, 3000.0, 0.6, 2),
+    ("poly-grounded-longest-cb1", POLY, 2400.0, DEPTH, 3600.0, 1.0, 2),
+    ("poly-suspended-slack", POLY, 1200.0, DEPTH, 2600.0, 0.0, 1),
+    ("poly-suspended", POLY, 2000.0, DEPTH, 3000.0, 0.0, 1),
+    ("poly-taut-leg", POLY, 1200.0, DEPTH, 2480.0, 0.0, 1),
+    ("poly-taut-4.5pct", POLY, 1600.0, DEPTH, 2600.0, 0.0, 1),
+]
+
+QUANTITIES = ("H_fairlead", "V_fairlead", "H_anchor", "V_anchor")
+
+
+def _compare(mat, X, Z, L, cb):
+    """Both solutions and the allowed force difference [N] for one case."""
+    from moorpy.Catenary import catenary             # no importorskip: fail if MoorPy is missing
+
+    r = solve_segment(X, Z, L, mat["EA"], mat["w"], cb)
+    fAH, fAV, fBH, fBV, info = catenary(X, Z, L, mat["EA"], mat["w"], CB=cb, Tol=TOL_MOORPY)
+    ours = np.array([r.H_fairlead, r.V_fairlead, r.H_anchor, r.V_anchor])
+    theirs = np.array([-fBH, -fBV, fAH, fAV], dtype=float)
+    T = float(np.hypot(r.H_fairlead, r.V_fairlead))
+    bound = 10.0 * np.linalg.norm(r.stiffness, 2) * TOL_MOORPY + RTOL_FLOOR * T
+    return r, info, ours, theirs, T, bound
+
+
+@pytest.mark.parametrize("name, mat, X, Z, L, cb, profile", CASES, ids=[c[0] for c in CASES])
+def test_forces_match_moorpy(name, mat, X, Z, L, cb, profile):
+    r, info, ours, theirs, T, bound = _compare(mat, X, Z, L, cb)
+    assert bound < 1e-6 * T                          # the comparison is meaningful (< 1 ppm)
+    diff = np.abs(ours - theirs)
+    for q, d, a, b in zip(QUANTITIES, diff, ours, theirs):
+        assert d <= bound, f"{name}: {q} symmoor {a!r} vs MoorPy {b!r}: |diff| {d:.3e} N > {bound:.3e} N"
+    # same regime: suspended / grounded / friction takes all the tension before the anchor
+    assert info["ProfileType"] == profile
+    assert (r.grounded_length > 0.0) == (profile in (2, 3))
+    assert (r.H_anchor == 0.0) == (profile == 3)
+    assert (r.V_anchor > 0.0) if profile == 1 else (r.V_anchor == 0.0)
+    # grounded (unstretched) length: dL = dV / w
+    assert abs(r.grounded_length - info["LBot"]) <= bound / mat["w"] + 1e-12 * L
+
+
+def test_case_set_covers_every_regime():
+    from moorpy.Catenary import catenary  # noqa: F401  (fail, not skip, without MoorPy)
+
+    profiles = {c[6] for c in CASES}
+    assert profiles == {1, 2, 3}
+    assert {c[5] > 0 for c in CASES if c[6] == 2} == {False, True}     # grounded with/without friction
+    assert len(CASES) >= 20
+
+
+def main():
+    """Print the differences per case and the largest relative to |F| and to T (for the docs)."""
+    worst = {q: (0.0, "") for q in QUANTITIES}
+    worst_T = (0.0, "")
+    for name, mat, X, Z, L, cb, _ in CASES:
+        r, info, ours, theirs, T, bound = _compare(mat, X, Z, L, cb)
+        d = np.abs(ours - theirs)
+        rel = np.where(np.abs(theirs) > 0, d / np.where(theirs == 0, 1.0, np.abs(theirs)), d)
+        print(f"{name:36s} T={T:10.4e} N lg={r.grounded_length:7.1f} m PT={info['ProfileType']} "
+              f"bound/T={bound / T:.1e} |dF|/T={d.max() / T:.1e} rel=" + " ".join(f"{x:.1e}" for x in rel))
+        for q, x in zip(QUANTITIES, rel):
+            if x > worst[q][0]:
+                worst[q] = (float(x), name)
+        if d.max() / T > worst_T[0]:
+            worst_T = (float(d.max() / T), name)
+    for q, (x, n) in worst.items():
+        print(f"largest relative difference in {q}: {x:.2e} ({n})")
+    print(f"largest difference relative to the fairlead tension: {worst_T[0]:.2e} ({worst_T[1]})")
+
+
+if __name__ == "__main__":
+    main()
