@@ -31,7 +31,7 @@ __all__ = ["spar_model", "SparParts", "build_parts", "mean_offset", "rope_parame
 FORCING_MARGIN = 10.0
 #: time span of one integrator call [s]; the graph holds a forcing window of this span plus
 #: FORCING_MARGIN, so that its parameter vector does not grow with the run's duration
-CHUNK_SPAN = 25.0
+CHUNK_SPAN = 50.0
 
 
 @dataclass(frozen=True)

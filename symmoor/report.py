@@ -29,7 +29,9 @@ def slope(run, transient: float, highpass: float | None = None, z_fairlead: floa
     x = run.series["surge"][keep] + z_fairlead * run.series.get("pitch", 0.0 * run.t)[keep]
     f = run.series["mooring_fx"][keep]
     if highpass:
-        n = max(1, int(round(highpass / (run.t[1] - run.t[0]))))
+        n = min(max(1, int(round(highpass / (run.t[1] - run.t[0])))), len(x) // 4)
+        if n < 2:
+            return float(np.polyfit(x, f, 1)[0])
         ker = np.ones(n) / n
         x = x - np.convolve(x, ker, mode="same")
         f = f - np.convolve(f, ker, mode="same")

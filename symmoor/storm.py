@@ -15,7 +15,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from .errors import CaseError
+from .errors import CaseError, SymmoorError
 
 __all__ = ["ROPE_MODELS", "PAPER_MODELS", "Break", "StormSettings", "parse_break", "parse_seeds",
            "check_settings"]
@@ -196,7 +196,7 @@ class Run:
                 if not k.startswith("T_relax")}
 
 
-def _jit_options(flags: str = "-O0") -> dict:
+def _jit_options(flags: str = "-O1") -> dict:
     """CasADi JIT options (CASADI-NOTES item 6), or {} when no C compiler is on the PATH."""
     import shutil
 
@@ -254,9 +254,18 @@ class StormModel:
                 last[0] = tt
                 progress(f"  {model:>8s} seed {seed}: t = {tt:7.0f} s of {s.duration:.0f} s")
 
-        r = simulate(self.dae, t, p=p, switches=switches, rtol=s.rtol, atol=s.atol,
-                     options=self.options, chunk_steps=steps,
-                     windows=self.parts.forcing.windows(seed), progress=tick)
+        kw = dict(p=p, switches=switches, rtol=s.rtol, atol=s.atol, chunk_steps=steps,
+                  windows=self.parts.forcing.windows(seed), progress=tick)
+        try:
+            r = simulate(self.dae, t, options=self.options, **kw)
+        except RuntimeError as err:
+            if not self.options.get("jit") or isinstance(err, SymmoorError):
+                raise
+            # the C compiler failed: carry on interpreted (same results, slower)
+            log.warning("JIT compilation failed (%s); running the model interpreted",
+                        str(err).strip().splitlines()[-1][:200])
+            self.options = {}
+            r = simulate(self.dae, t, options=self.options, **kw)
         return Run(model, int(seed), r.t, _series(r, self.parts.n_lines), r.wall_s,
                    int(r.stats.get("nsteps", 0)), int(r.stats.get("nfevals", 0)))
 
