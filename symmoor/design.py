@@ -50,6 +50,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .errors import CaseError
+from .material import _positive as _material_positive
 from .material import SLS, Wiechert
 from .ropedata import RopeTests, load_rope_tests
 
@@ -229,13 +230,7 @@ def _as_data(data) -> RopeTests:
 
 
 def _positive(name: str, v) -> float:
-    try:
-        x = float(v)
-    except (TypeError, ValueError):
-        raise CaseError(f"{name} must be a positive number, got {v!r}") from None
-    if not math.isfinite(x) or x <= 0:
-        raise CaseError(f"{name} must be a positive finite number, got {v!r}")
-    return x
+    return _material_positive(name, v, CaseError)
 
 
 def _stiffnesses(E0A, AE_inf) -> tuple[float, float]:

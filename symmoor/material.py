@@ -37,13 +37,14 @@ from .dae import Block, sym
 __all__ = ["Wiechert", "SLS"]
 
 
-def _positive(name: str, value) -> float:
+def _positive(name: str, value, error: type[Exception] = ValueError) -> float:
+    """``float(value)``, or ``error`` naming ``name`` and the value when not positive and finite."""
     try:
         v = float(value)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a positive number, got {value!r}") from None
+        raise error(f"{name} must be a positive number, got {value!r}") from None
     if not math.isfinite(v) or v <= 0.0:
-        raise ValueError(f"{name} must be a positive finite number, got {value!r}")
+        raise error(f"{name} must be a positive finite number, got {value!r}")
     return v
 
 
