@@ -168,6 +168,61 @@ def _input_matrix(dae: Dae, t: np.ndarray, u) -> np.ndarray:
     return U
 
 
+def restart_times(dae: Dae, t: np.ndarray, U: np.ndarray, u_mode: str,
+                  switch_times: Sequence[float] = ()) -> list[float]:
+    """Times where :func:`simulate` restarts IDAS: start, parameter switches, the times where a
+    held input jumps (with algebraic variables, which jump with it) and the end [s]."""
+    nz, nu = dae.size("z"), dae.size("u")
+    jumps = t[1:-1][np.any(U[1:-1] != U[:-2], axis=1)] if (nz and nu and u_mode == "hold") \
+        else np.zeros(0)
+    return [float(b) for b in np.union1d(np.r_[t[0], list(switch_times), jumps], [t[-1]])]
+
+
+def windowed(dae: Dae, pvec: np.ndarray, windows, t0: float, t1: float) -> np.ndarray:
+    """``pvec`` with the forcing windows of the chunk ``[t0, t1]`` applied (a copy), or
+    ``pvec`` itself when ``windows`` is ``None``."""
+    if windows is None:
+        return pvec
+    pw = pvec.copy()
+    for name, val in windows(t0, t1).items():
+        pw[dae.index("p", name)] = val
+    return pw
+
+
+def chunk_inputs(U: np.ndarray, grid: np.ndarray, j0: int, j1: int, u_mode: str):
+    """The integrator input ``u`` of the chunk of output rows ``j0 .. j1`` (columns per interval)."""
+    Uk = U[j0:j1]
+    if u_mode == "linear":
+        slope = (U[j0 + 1:j1 + 1] - Uk) / np.diff(grid)[:, None]
+        Uk = np.hstack([Uk, slope, grid[:-1, None]])
+    return Uk.T if Uk.size else ca.DM(Uk.shape[1], len(grid) - 1)
+
+
+def call_chunk(F: ca.Function, dae: Dae, grid: np.ndarray, t_end: float, **args) -> dict:
+    """Call a chunk integrator (or its derivative) ``F(**args)`` over ``grid`` [s].
+
+    SUNDIALS' messages are captured and logged; a failure raises :class:`SolverError` with the
+    time reached and IDAS's message (``t_end`` [s]: the end of the whole run, for the text).
+    """
+    with _c_stderr() as captured:
+        try:
+            res, err = F(**args), None
+        except RuntimeError as e:
+            res, err = None, e
+    text = captured.get("text", "")
+    if err is not None:
+        diag = _diagnostic(text)
+        reached = _time_reached(diag)
+        where = (f"at t = {reached + grid[0]:.6g} s" if reached is not None else
+                 f"between t = {grid[0]:g} s and t = {grid[-1]:g} s (time reached not reported)")
+        flag = str(err).strip().splitlines()[-1]
+        raise SolverError(f"IDAS failed on model {dae.name!r} {where} of a run to "
+                          f"t = {t_end:g} s: {flag}" + (f" [{diag}]" if diag else "")) from None
+    if text.strip():
+        _log.warning("IDAS on model %r: %s", dae.name, text.strip()[-2000:])
+    return res
+
+
 _CACHE: dict = {}
 
 
@@ -318,16 +373,10 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
     # must restart from re-solved consistent values.
     nz = dae.size("z")
     by_time = {s.t: s for s in sw}
-    jumps = t[1:-1][np.any(U[1:-1] != U[:-2], axis=1)] if (nz and nu and u_mode == "hold") \
-        else np.zeros(0)
-    bounds = [float(b) for b in np.union1d(np.r_[t[0], [s.t for s in sw], jumps], [t[-1]])]
+    bounds = restart_times(dae, t, U, u_mode, [s.t for s in sw])
+
     def with_window(pvec, t0, t1):
-        if windows is None:
-            return pvec
-        pw = pvec.copy()
-        for name, val in windows(t0, t1).items():
-            pw[dae.index("p", name)] = val
-        return pw
+        return windowed(dae, pvec, windows, t0, t1)
 
     n_t = len(t)
     X = np.zeros((n_t, dae.size("x")))
@@ -353,28 +402,9 @@ def simulate(dae: Dae, t: Sequence[float], *, x0: Mapping | np.ndarray | None = 
             grid = t[j0:j1 + 1]
             pc = with_window(pv, grid[0], grid[-1])
             F = _chunk_integrator(dae, grid - grid[0], u_mode, opts)
-            Uk = U[j0:j1]
-            if u_mode == "linear":
-                slope = (U[j0 + 1:j1 + 1] - Uk) / np.diff(grid)[:, None]
-                Uk = np.hstack([Uk, slope, grid[:-1, None]])
             tic = _time.perf_counter()
-            with _c_stderr() as captured:
-                try:
-                    res, err = F(x0=X[j0], z0=Z[j0], p=np.r_[pc, grid[0]],
-                                 u=Uk.T if Uk.size else ca.DM(Uk.shape[1], len(grid) - 1)), None
-                except RuntimeError as e:
-                    res, err = None, e
-            text = captured.get("text", "")
-            if err is not None:
-                diag = _diagnostic(text)
-                reached = _time_reached(diag)
-                where = (f"at t = {reached + grid[0]:.6g} s" if reached is not None else
-                         f"between t = {grid[0]:g} s and t = {grid[-1]:g} s (time reached not reported)")
-                flag = str(err).strip().splitlines()[-1]
-                raise SolverError(f"IDAS failed on model {dae.name!r} {where} of a run to "
-                                  f"t = {t[-1]:g} s: {flag}" + (f" [{diag}]" if diag else "")) from None
-            if text.strip():
-                _log.warning("IDAS on model %r: %s", dae.name, text.strip()[-2000:])
+            res = call_chunk(F, dae, grid, t[-1], x0=X[j0], z0=Z[j0], p=np.r_[pc, grid[0]],
+                             u=chunk_inputs(U, grid, j0, j1, u_mode))
             wall += _time.perf_counter() - tic
             for key, v in F.stats().items():
                 if isinstance(v, (int, float)) and not isinstance(v, bool):
