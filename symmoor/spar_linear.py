@@ -174,16 +174,19 @@ class SparModes:
 
 
 def spar_modes(case, rope_model: str = "sls", parts: SparParts | None = None, *,
-               dae: Dae | None = None, stiffness: MooringStiffness | None = None) -> SparModes:
+               dae: Dae | None = None, stiffness: MooringStiffness | None = None,
+               p: dict | None = None) -> SparModes:
     """Modes of the spar with every line on ``rope_model`` at the mean-load equilibrium.
 
     ``parts``: from ``build_parts(case, 60.0, window=None)`` (short tables: the forcing is
     zero here anyway). ``dae``: an already built spar model of ``rope_model``. ``stiffness``:
     its :func:`mooring_stiffness` (computed when ``None``) for the Eq 14 surge period.
+    ``p``: rope parameter values other than the case's (e.g. ``{"line1.tau": 90.0, ...}``),
+    applied to the spar and to the mooring model alike.
     """
     parts = parts or build_parts(case, 60.0, window=None)
     dae = dae or spar_model(case, rope_model, parts=parts)
-    op = spar_equilibrium(dae, parts)
+    op = spar_equilibrium(dae, parts, p=p)
     lm = linearize(dae, op, inputs=[], outputs=[])
     shape_states = [f"hull.{d}" for d in case.dofs]
     table = modes(lm, shape_states=shape_states)
@@ -209,7 +212,7 @@ def spar_modes(case, rope_model: str = "sls", parts: SparParts | None = None, *,
                      "participation": part if moving else {}})
     m11 = float(M[0, 0])
     try:
-        ms = stiffness or mooring_stiffness(case, rope_model, parts, pose=_pose(op))
+        ms = stiffness or mooring_stiffness(case, rope_model, parts, pose=_pose(op), p=p)
         T_N = natural_period_from_stiffness(m11, ms.linear, input="pose.surge",
                                             output="mooring.Fx", bracket=(10.0, 5000.0))
     except SolverError as err:
@@ -261,12 +264,13 @@ def mooring_model(case, rope_model: str = "sls", parts: SparParts | None = None)
     return assemble(blocks, name=f"mooring_{rope_model}")
 
 
-def rope_shape(case, rope_model: str, omega) -> np.ndarray:
+def rope_shape(case, rope_model: str, omega, p: dict | None = None) -> np.ndarray:
     """Rope-law factor ``S(omega)`` of the lumped line models: tension change per static one [-].
 
     static 1; storm and dual ``r0``; sls ``1 + (r0 - 1) i w tau / (1 + i w tau)``; wiechert
     ``1 + sum_k r_k i w tau_k / (1 + i w tau_k)`` (DESIGN.md 4.3, digest Eqs 12-13 over AE_inf).
-    All lines must share r0 and tau (the paper case does).
+    All lines must share r0 and tau (the paper case does). ``p``: parameter values of the
+    line blocks other than the case's (``line1.r0``, ``line1.tau``, ``line1.r``), read from line 1.
     """
     w = np.atleast_1d(np.asarray(omega, float))
     lines = [ln for ln in case.mooring.lines]
@@ -274,12 +278,18 @@ def rope_shape(case, rope_model: str, omega) -> np.ndarray:
     taus = {ln.tau for ln in lines}
     if len(r0s) != 1 or len(taus) != 1:
         raise ModelError(f"rope_shape needs one r0 and tau for all lines, got {sorted(r0s)}, {taus}")
-    r0, tau = lines[0].r0, lines[0].tau or 0.0
+    p = p or {}
+    r0 = float(np.ravel(p.get("line1.r0", lines[0].r0))[0])
+    tau = float(np.ravel(p.get("line1.tau", lines[0].tau or 0.0))[0])
     if rope_model == "static":
         return np.ones_like(w, dtype=complex)
     if rope_model in ("storm", "dual"):
         return np.full_like(w, r0, dtype=complex)
     arms = [(r0 - 1.0, tau)] if rope_model == "sls" else case.wiechert_arms(lines[0])
+    if rope_model == "wiechert" and ("line1.r" in p or "line1.tau" in p):
+        rk = np.ravel(p.get("line1.r", [a for a, _ in arms]))
+        tk = np.ravel(p.get("line1.tau", [b for _, b in arms]))
+        arms = list(zip(rk, tk))
     s = np.ones_like(w, dtype=complex)
     for rk, tk in arms:
         iwt = 1j * w * tk
@@ -345,7 +355,8 @@ class MooringStiffness:
 
 
 def mooring_stiffness(case, rope_model: str = "sls", parts: SparParts | None = None, *,
-                      periods=None, pose=None, dae: Dae | None = None) -> MooringStiffness:
+                      periods=None, pose=None, dae: Dae | None = None,
+                      p: dict | None = None) -> MooringStiffness:
     """K(T) of the mooring under prescribed harmonic hull motion about ``pose``.
 
     The mooring model (:func:`mooring_model`) is linearised at ``pose`` (default the spar's
@@ -358,15 +369,17 @@ def mooring_stiffness(case, rope_model: str = "sls", parts: SparParts | None = N
         Periods [s]; default 200 log-spaced in ``[1, 1e5]``.
     pose
         Pose [m, rad] (6).
+    p
+        Line-block parameter values other than the case's (e.g. ``line<i>.tau``).
     """
     parts = parts or build_parts(case, 60.0, window=None)
     if pose is None:
-        pose = _pose(spar_equilibrium(spar_model(case, rope_model, parts=parts), parts))
+        pose = _pose(spar_equilibrium(spar_model(case, rope_model, parts=parts), parts, p=p))
     pose = np.asarray(pose, float).ravel()
     periods = np.geomspace(1.0, 1e5, 200) if periods is None else \
         np.atleast_1d(np.asarray(periods, float))
     dae = dae or mooring_model(case, rope_model, parts)
-    op = equilibrium(dae, u={f"pose.{d}": pose[i] for i, d in enumerate(DOFS)})
+    op = equilibrium(dae, p, u={f"pose.{d}": pose[i] for i, d in enumerate(DOFS)})
     n = parts.n_lines
     motions = [f"pose.{d}" for d in DOFS]
     outs = ([f"mooring.{k}" for k in _FORCE_NAMES] + [f"line{i + 1}.tension" for i in range(n)]
@@ -379,7 +392,7 @@ def mooring_stiffness(case, rope_model: str = "sls", parts: SparParts | None = N
     F = np.stack([np.r_[op[f"line{i + 1}.force"], op[f"line{i + 1}.moment"]] / op[f"line{i + 1}.tension"]
                   for i in range(n)])                                 # (n, 6): e_i
     Kt = -F.T @ dTqs
-    S = rope_shape(case, rope_model, 2 * np.pi / periods)
+    S = rope_shape(case, rope_model, 2 * np.pi / periods, p)
     Kg_all = K - S[:, None, None] * Kt[None]
     Kg = Kg_all[0].real
     spread = float(np.max(np.abs(Kg_all - Kg[None])) / max(np.max(np.abs(K)), 1e-300))
@@ -474,7 +487,7 @@ def _state_transfer(A, B, omega):
 def frequency_response(case, rope_model: str = "sls", parts: SparParts | None = None, *,
                        outputs: Sequence[str] = ("hull.surge", "line1.tension"), omega=None,
                        stochastic_drag: bool = True, max_iter: int = 50, tol: float = 1e-6,
-                       dae: Dae | None = None) -> SpectralResponse:
+                       dae: Dae | None = None, p: dict | None = None) -> SpectralResponse:
     """Transfer functions, response spectra and standard deviations in the case's storm.
 
     The spar graph is linearised at its mean-load equilibrium with one value of every
@@ -504,11 +517,13 @@ def frequency_response(case, rope_model: str = "sls", parts: SparParts | None = 
     omega
         Frequencies [rad/s]; default log-spaced from the lowest gust frequency to the top of
         the wave band, refined around the surge resonance.
+    p
+        Rope parameter values other than the case's (e.g. ``line<i>.tau`` [s]).
     """
     parts = parts or build_parts(case, 60.0, window=None)
     dae = dae or spar_model(case, rope_model, parts=parts)
     fo, env, geo = parts.forcing, case.environment, parts.forcing.geometry
-    op = spar_equilibrium(dae, parts)
+    op = spar_equilibrium(dae, parts, p=p)
     wave_ch = [q for q in fo.channels if q in ("wave_force", "wave_moment", "wave_heave")
                or (q.startswith("u") and q[1:].isdigit())]
     ins = [f"{fo.name}.{q}[0]" for q in wave_ch] + [f"{fo.name}.gust[0]", f"{fo.name}.drift_p[0]"]

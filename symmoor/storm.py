@@ -231,22 +231,44 @@ class StormModel:
         opts = _jit_options() if settings.jit else {}
         return cls(case, settings, parts, dae, opts, _t.perf_counter() - tic)
 
-    def run(self, model: str, seed: int, progress: ProgressFn | None = None) -> Run:
-        """One run of rope model ``model`` on realisation ``seed`` with the settings' breaks."""
+    def simulation_arguments(self, model: str, seed: int, overrides: dict | None = None) -> dict:
+        """Keyword arguments of :func:`symmoor.simulate.simulate` for one run (``dae`` aside):
+        ``t``, ``p`` (a mapping), ``switches``, ``rtol``, ``atol``, ``options``, ``chunk_steps``,
+        ``windows``. ``overrides`` updates the rope model's parameters (see :meth:`run`)."""
         from .model import CHUNK_SPAN, rope_parameters
-        from .simulate import Switch, simulate
+        from .simulate import Switch
 
         s = self.settings
         t = np.arange(0.0, s.duration + 0.5 * s.dt_out, s.dt_out)
         t = t[t <= s.duration + 1e-9]
         p = rope_parameters(self.case, self.parts, model)
+        for name, val in (overrides or {}).items():
+            if name not in self.dae.names["p"]:
+                raise CaseError(f"override {name!r} is not a parameter of model {self.dae.name!r}")
+            p[name] = np.atleast_1d(np.asarray(val, float))
         switches = []
         for b in s.breaks:
             if b.time <= 0.0:
                 p[f"line{b.line}.intact"] = np.array([0.0])
             else:
                 switches.append(Switch(b.time, {f"line{b.line}.intact": 0.0}))
-        steps = max(1, int(round(CHUNK_SPAN / s.dt_out)))
+        return {"t": t, "p": p, "switches": switches, "rtol": s.rtol, "atol": s.atol,
+                "options": self.options, "chunk_steps": max(1, int(round(CHUNK_SPAN / s.dt_out))),
+                "windows": self.parts.forcing.windows(seed)}
+
+    def run(self, model: str, seed: int, progress: ProgressFn | None = None,
+            overrides: dict | None = None) -> Run:
+        """One run of rope model ``model`` on realisation ``seed`` with the settings' breaks.
+
+        ``overrides``: ``{parameter name: value}`` applied on top of
+        :func:`symmoor.model.rope_parameters` (e.g. ``{"line1.tau": [90.0, 120.0, 120.0]}``,
+        the ``general`` graph's relaxation times, one per arm [s]); unknown names raise
+        :class:`~symmoor.errors.CaseError`.
+        """
+        from .simulate import simulate
+
+        s = self.settings
+        args = self.simulation_arguments(model, seed, overrides)
         last = [0.0]
 
         def tick(tt: float) -> None:
@@ -254,9 +276,7 @@ class StormModel:
                 last[0] = tt
                 progress(f"  {model:>8s} seed {seed}: t = {tt:7.0f} s of {s.duration:.0f} s")
 
-        r = simulate(self.dae, t, p=p, switches=switches, rtol=s.rtol, atol=s.atol,
-                     options=self.options, chunk_steps=steps,
-                     windows=self.parts.forcing.windows(seed), progress=tick)
+        r = simulate(self.dae, progress=tick, **args)
         return Run(model, int(seed), r.t, _series(r, self.parts.n_lines), r.wall_s,
                    int(r.stats.get("nsteps", 0)), int(r.stats.get("nfevals", 0)))
 
