@@ -52,7 +52,9 @@ def main(quick: bool = False, outdir: str | Path | None = None) -> dict:
     print(f"  central difference h = {sens['h']:g} s: {sens['fd_derivative']:.3f} N/s; "
           f"relative difference {sens['rel_diff']:.2e}; argmax the same in both runs: "
           f"{sens['argmax_same']} (t = {sens['t_max_minus']:g}, {sens['t_max_plus']:g} s)")
-    png = plot_tau_sweep(sweep, out / "tau_system.png", sensitivity=sens)["path"]
+    # the tangent belongs on the figure only when it is of the same runs (full study)
+    png = plot_tau_sweep(sweep, out / "tau_system.png",
+                         sensitivity=None if quick else sens)["path"]
     csv = out / "tau_sweep.csv"
     with open(csv, "w") as fh:
         fh.write(",".join(COLUMNS) + "\n")
