@@ -15,6 +15,8 @@ from .linear import (LinearModel, Linearizer, ModalTable, OperatingPoint, comple
                      equilibrium, linearize, modes, natural_period_from_stiffness)
 from .sdof import sdof_sls_model
 from .case import Case, load_case
+from .tau_system import (Sensitivity, TauSweep, max_tension_sensitivity, simulate_sensitivity,
+                         tau_sweep)
 from .design import FitResult, TauSelection, fit_all, fit_sls, fit_wiechert, select_tau
 
 __version__ = "0.1.0"
@@ -24,5 +26,6 @@ __all__ = [
     "select_tau", "TauSelection", "fit_sls", "fit_wiechert", "fit_all", "FitResult",
     "load_rope_tests", "RopeTests", "equilibrium", "linearize", "modes", "complex_stiffness",
     "natural_period_from_stiffness", "OperatingPoint", "LinearModel", "ModalTable", "Linearizer",
-    "sdof_sls_model", "Case", "load_case", "CaseError", "ModelError", "SolverError", "SymmoorError", "__version__",
+    "sdof_sls_model", "Case", "load_case", "tau_sweep", "TauSweep", "simulate_sensitivity",
+    "Sensitivity", "max_tension_sensitivity", "CaseError", "ModelError", "SolverError", "SymmoorError", "__version__",
 ]
