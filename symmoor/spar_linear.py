@@ -42,7 +42,7 @@ import numpy as np
 from scipy.special import erf
 
 from .dae import Block, Dae, assemble, sym
-from .environment import G, drift_coefficient, mean_drift_force, npd_spectrum
+from .environment import drift_coefficient, mean_drift_force, npd_spectrum
 from .errors import ModelError, SolverError
 from .forcing import wave_channel_coefficients
 from .hull import DOFS, HullModel

@@ -133,10 +133,6 @@ def check_settings(s: StormSettings, n_lines: int) -> None:
         raise CaseError("no seeds given")
 
 
-def _noop(*_args) -> None:
-    return None
-
-
 ProgressFn = Callable[[str], None]
 
 

@@ -35,7 +35,7 @@ import casadi as ca
 import numpy as np
 
 from .dae import Dae
-from .errors import CaseError, ModelError
+from .errors import CaseError
 from .simulate import (SimResult, _chunk_integrator, _input_matrix, call_chunk, chunk_inputs,
                        restart_times, simulate, windowed)
 

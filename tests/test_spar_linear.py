@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from symmoor.case import load_case
-from symmoor.hull import DOFS, HullModel
+from symmoor.hull import HullModel
 from symmoor.linear import linearize
 from symmoor.model import build_parts, mean_offset, spar_model
 from symmoor.mooring import stiffness_matrix
