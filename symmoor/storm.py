@@ -368,8 +368,9 @@ def summarise(sm: StormModel, runs: Sequence[Run]) -> dict:
             pooled[k] = {"mean": float(vals.mean()), "std": float(vals.std()),
                          "min": float(vals.min()), "max": float(vals.max())}
             if len(rs) > 1:
-                mx = [float(r.series[k][r.t >= s.transient].max()) for r in rs]
-                pooled[k]["max_mean_over_seeds"] = float(np.mean(mx))
+                post = [r.series[k][r.t >= s.transient] for r in rs]
+                pooled[k]["max_mean_over_seeds"] = float(np.mean([v.max() for v in post]))
+                pooled[k]["min_mean_over_seeds"] = float(np.mean([v.min() for v in post]))
         models[m] = pooled
         per_seed[m] = {str(r.seed): r.stats(s.transient) for r in rs}
     case = sm.case
