@@ -282,8 +282,24 @@ class StormModel:
                         str(err).strip().splitlines()[-1][:200])
             self.options = {}
             r = simulate(self.dae, progress=tick, **{**args, "options": {}})
+        _check_table_range(r, self.parts.n_lines, model, seed)
         return Run(model, int(seed), r.t, _series(r, self.parts.n_lines), r.wall_s,
                    int(r.stats.get("nsteps", 0)), int(r.stats.get("nfevals", 0)))
+
+
+def _check_table_range(r, n_lines: int, model: str, seed: int) -> None:
+    """Warn (TableRangeWarning) when a fairlead left its line's table, where a B-spline gives 0."""
+    import warnings
+
+    from .tables import TableRangeWarning
+
+    for i in range(1, n_lines + 1):
+        bad = np.asarray(r[f"line{i}.range_ok"]) < 0.5
+        if bad.any() and np.any(np.asarray(r[f"line{i}.tension"])[bad] != 0.0):
+            warnings.warn(f"{model} seed {seed}: line {i}'s fairlead left its offset-tension "
+                          f"table at t = {r.t[bad][0]:g} s ({int(bad.sum())} output samples); "
+                          f"widen the table (tables.build_tables r_margin/h_margin)",
+                          TableRangeWarning, stacklevel=2)
 
 
 def _series(r, n_lines: int) -> dict:
