@@ -174,3 +174,21 @@ def test_results_folder_is_written_whole_or_not_at_all(case, tmp_path):
         assert st["surge"]["std"] > 0
     assert {"case", "settings", "software"} <= set(summary)
     assert (out / "timeseries.csv").exists() and (out / "report.md").exists()
+
+
+def test_parallel_seeds_equal_sequential_runs(case, tmp_path):
+    # run_storm forks workers after the first run; their results must equal sequential runs
+    from symmoor.storm import run_storm
+
+    s = StormSettings(models=("sls",), seeds=(1, 2, 3), duration=30.0, transient=10.0, workers=2)
+    sm, runs = run_storm(case, s)
+    assert [(r.model, r.seed) for r in runs] == [("sls", 1), ("sls", 2), ("sls", 3)]
+    for r in runs:
+        again = sm.run(r.model, r.seed)
+        np.testing.assert_array_equal(r.series["surge"], again.series["surge"])
+    summary = write_results(tmp_path / "res", sm, runs, figures=False)
+    st = summary["models"]["sls"]["surge"]
+    per_seed_max = [summary["seeds"]["sls"][str(k)]["surge"]["max"] for k in (1, 2, 3)]
+    assert st["max"] == pytest.approx(max(per_seed_max))
+    assert st["max_mean_over_seeds"] == pytest.approx(np.mean(per_seed_max))
+    assert (tmp_path / "res" / "timeseries_seed3.csv").exists()
