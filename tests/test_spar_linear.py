@@ -18,6 +18,7 @@ from symmoor.linear import linearize
 from symmoor.model import build_parts, mean_offset, spar_model
 from symmoor.mooring import stiffness_matrix
 from symmoor import spar_linear as sl
+from symmoor import spectral
 
 
 @pytest.fixture(scope="module")
@@ -138,11 +139,11 @@ def test_mooring_model_rejects_unknown_rope(case, parts):
 
 def test_expected_abs_gaussian():
     # E|u| for u ~ N(0, s): s sqrt(2/pi); for |mu| >> s: |mu|
-    assert sl._expected_abs(0.0, 2.0) == pytest.approx(2.0 * math.sqrt(2 / math.pi), rel=1e-12)
-    assert sl._expected_abs(-5.0, 1e-3) == pytest.approx(5.0, rel=1e-12)
+    assert spectral._expected_abs(0.0, 2.0) == pytest.approx(2.0 * math.sqrt(2 / math.pi), rel=1e-12)
+    assert spectral._expected_abs(-5.0, 1e-3) == pytest.approx(5.0, rel=1e-12)
     rng = np.random.default_rng(3)
     u = rng.normal(0.7, 0.5, 400_000)
-    assert sl._expected_abs(0.7, 0.5) == pytest.approx(np.mean(np.abs(u)), rel=5e-3)
+    assert spectral._expected_abs(0.7, 0.5) == pytest.approx(np.mean(np.abs(u)), rel=5e-3)
 
 
 def test_drift_spectrum_integrates_to_squared_mean(case, parts):
@@ -151,7 +152,7 @@ def test_drift_spectrum_integrates_to_squared_mean(case, parts):
 
     env, geo = case.environment, parts.forcing.geometry
     mu = np.linspace(0.0, env.waves.omega_high - env.waves.omega_low, 1500)
-    S = sl._drift_spectrum(env, geo, mu, n_inner=1500)
+    S = spectral._drift_spectrum(env, geo, mu, n_inner=1500)
     var = np.trapezoid(S, mu)
     mean = mean_drift_force(env, geo.drift_radius, geo.rho)
     assert var == pytest.approx(mean**2, rel=0.02)
