@@ -126,8 +126,7 @@ def spar_model(case: Case, rope_model: str = "sls", *, parts: SparParts | None =
                      mooring_vertical_pretension=parts.vertical_pretension())
     T_bar = None
     if rope_model == "dual":
-        q_bar = mean_offset(parts, hull)
-        T_bar = [float(t.tension(*case.mooring.span(t.line, q_bar))) for t in parts.tables]
+        T_bar = dual_mean_tensions(parts, hull)
     blocks = [parts.forcing.block()]
     moor = 0
     ref = hull.pose[:3]
@@ -143,6 +142,13 @@ def spar_model(case: Case, rope_model: str = "sls", *, parts: SparParts | None =
     return assemble(blocks, name=f"spar_{rope_model}")
 
 
+def dual_mean_tensions(parts: SparParts, hull: HullModel) -> list[float]:
+    """Each line's a-priori mean tension T_bar [N]: the static-table tension at the mean offset
+    of :func:`mean_offset` (the dual-stiffness model, digest section 5.4)."""
+    q_bar = mean_offset(parts, hull)
+    return [float(t.tension(*parts.case.mooring.span(t.line, q_bar))) for t in parts.tables]
+
+
 def rope_parameters(case: Case, parts: SparParts, rope_model: str, hull: HullModel | None = None
                     ) -> dict[str, np.ndarray]:
     """Parameter values that make a ``general`` spar model behave as ``rope_model``.
@@ -154,8 +160,7 @@ def rope_parameters(case: Case, parts: SparParts, rope_model: str, hull: HullMod
     if rope_model == "dual":
         hull = hull or HullModel(case.hull, parts.forcing, dofs=case.dofs,
                                  mooring_vertical_pretension=parts.vertical_pretension())
-        q_bar = mean_offset(parts, hull)
-        T_bar = [float(t.tension(*case.mooring.span(t.line, q_bar))) for t in parts.tables]
+        T_bar = dual_mean_tensions(parts, hull)
     out: dict[str, np.ndarray] = {}
     for i, table in enumerate(parts.tables):
         line = table.line
