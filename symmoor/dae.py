@@ -119,11 +119,18 @@ class Dae:
 
     def index(self, kind: str, name: str) -> slice:
         """Slice of the entry ``name`` (qualified) in the vector ``kind``."""
-        start = 0
-        for n, s in zip(self.names[kind], self.sizes[kind]):
-            if n == name:
-                return slice(start, start + s)
-            start += s
+        slices = self.__dict__.get("_slices")
+        if slices is None:          # built once (simulate looks names up at every chunk)
+            slices = {}
+            for k in self.names:
+                start = 0
+                for n, s in zip(self.names[k], self.sizes[k]):
+                    slices[k, n] = slice(start, start + s)
+                    start += s
+            object.__setattr__(self, "_slices", slices)
+        sl = slices.get((kind, name))
+        if sl is not None:
+            return sl
         raise KeyError(f"{name!r} is not a {kind!r} entry of model {self.name!r}; "
                        f"known: {', '.join(self.names[kind]) or '(none)'}")
 

@@ -153,12 +153,20 @@ def cylinder_drift_coefficient(kR) -> np.ndarray:
     """
     kR = np.atleast_1d(np.asarray(kR, dtype=float))
     out = np.empty_like(kR)
+    if kR.size == 0:
+        return out
+    nmaxs = [int(x + 4.0 * x ** (1.0 / 3.0) + 10) for x in kR]
+    # the Bessel ratios of the orders 0..nmax of every kR in one call each (elementwise: the
+    # same numbers as one call per kR, at a fraction of the cost)
+    orders = np.concatenate([np.arange(nm + 1) for nm in nmaxs])
+    args = np.repeat(kR, np.asarray(nmaxs) + 1)
+    ratios = np.split(jvp(orders, args) / h1vp(orders, args), np.cumsum(np.asarray(nmaxs) + 1)[:-1])
     for j, x in enumerate(kR):
-        nmax = int(x + 4.0 * x ** (1.0 / 3.0) + 10)
+        nmax = nmaxs[j]
         m = 4 * nmax + 8
         th = 2.0 * math.pi * np.arange(m) / m
         n = np.arange(nmax + 1)
-        c = -np.where(n == 0, 1.0, 2.0) * jvp(n, x) / h1vp(n, x)
+        c = -np.where(n == 0, 1.0, 2.0) * ratios[j]
         S = np.cos(np.outer(th, n)) @ c
         out[j] = np.mean(np.abs(S) ** 2 * (1.0 - np.cos(th))) / x
     return out

@@ -16,6 +16,7 @@ import os
 import re
 import sys
 import tempfile
+import threading
 import time as _time
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -294,49 +295,134 @@ def chunk_integrator(dae: Dae, rel_grid: np.ndarray, u_mode: str, opts: Mapping)
     return F
 
 
+def _memory(a: np.ndarray) -> memoryview:
+    """The memory of the column-major array ``a`` as a flat view (what a FunctionBuffer binds:
+    the array itself, never a copy)."""
+    flat = a.reshape(-1, order="F")
+    if a.size and not np.shares_memory(flat, a):
+        raise ValueError("a FunctionBuffer array must be column-major (Fortran) contiguous")
+    return flat.data
+
+
+class _Buffered:
+    """A chunk integrator called through a ``casadi.FunctionBuffer`` bound to preallocated
+    arrays: ``B(**args)`` sets the named ``inputs`` (the others are zero) and returns the
+    ``outputs`` as arrays of the Function's shapes (copies; the others are not computed). It
+    raises what the Function raises (IDAS failures as ``RuntimeError``) and saves the
+    work-vector allocation and the DM conversions of a ``Function.__call__`` (about 1 ms per
+    chunk with a 13,600-entry parameter vector)."""
+
+    def __init__(self, F: ca.Function, inputs=("x0", "z0", "p", "u"), outputs=("xf", "zf")):
+        self.F = F
+        self.args = {n: np.zeros(F.size_in(n), order="F") for n in inputs}
+        self.res = {n: np.zeros(F.size_out(n), order="F") for n in outputs}
+        self.buf, self.trigger = F.buffer()
+        for n, a in self.args.items():
+            self.buf.set_arg(F.index_in(n), _memory(a))
+        for n, a in self.res.items():         # the outputs not bound are not computed
+            self.buf.set_res(F.index_out(n), _memory(a))
+        self.lock = threading.Lock()
+
+    def __call__(self, **args) -> dict:
+        with self.lock:
+            for name, v in args.items():
+                a = self.args[name]
+                a[...] = np.reshape(np.asarray(v, float), a.shape, order="F")
+            self.trigger()
+            return {k: v.copy() for k, v in self.res.items()}
+
+    def stats(self) -> dict:
+        """Statistics of the last call (the buffer's own memory)."""
+        return self.buf.stats()
+
+
+def _buffered(F: ca.Function) -> _Buffered:
+    """The cached :class:`_Buffered` of the chunk integrator ``F``."""
+    key = ("buffer", id(F))
+    hit = _CACHE.get(key)
+    if hit is not None and hit[0] is F:
+        return hit[1]
+    B = _Buffered(F)
+    _CACHE[key] = (F, B)
+    return B
+
+
 _OUT_CHUNK = 128
 
 
-def _output_map(dae: Dae, jit_opts: Mapping | None = None, size: int = _OUT_CHUNK) -> ca.Function:
-    """``out`` over ``size`` times with one shared parameter vector (not replicated)."""
+class _OutputBlock:
+    """``out`` at ``size`` times in one call of one Function, evaluated through a
+    ``casadi.FunctionBuffer`` bound to preallocated arrays.
+
+    The Function is ``size`` explicit calls of the model's output expression (``f`` inlined,
+    so only what the outputs need is computed) that share ONE parameter input. Neither
+    ``Function.map`` with a non-repeated input (it replicates ``p`` ``size`` times in its work
+    vector: ~15 us per time at 13,600 parameters) nor a per-call ``Function.__call__`` (work
+    vector allocation and DM conversions, ~0.3-1 ms per call) is used.
+    """
+
+    def __init__(self, dae: Dae, jit_opts: Mapping | None, size: int):
+        s = dae.symbols()
+        _, _, out = dae.f.call([s["x"], s["z"], s["p"], s["u"], s["t"]], True, False)
+        g = ca.Function(f"{dae.name}_out", [s["x"], s["z"], s["p"], s["u"], s["t"]], [out])
+        nx, nz, nu = dae.size("x"), dae.size("z"), dae.size("u")
+        X, Z, U = (ca.MX.sym(n, m, size) for n, m in (("X", nx), ("Z", nz), ("U", nu)))
+        P, T = ca.MX.sym("P", dae.size("p")), ca.MX.sym("T", 1, size)
+        cols = [g(X[:, k], Z[:, k], P, U[:, k], T[0, k]) for k in range(size)]
+        F = ca.Function(f"{dae.name}_out_block", [X, Z, P, U, T], [ca.horzcat(*cols)],
+                        dict(jit_opts or {}))
+        self.size, self.F = size, F
+        self.args = [np.zeros((nx, size), order="F"), np.zeros((nz, size), order="F"),
+                     np.zeros(dae.size("p")), np.zeros((nu, size), order="F"),
+                     np.zeros((1, size), order="F")]
+        self.res = np.zeros((dae.size("out"), size), order="F")
+        self.buf, self.trigger = F.buffer()
+        for i, a in enumerate(self.args):
+            self.buf.set_arg(i, _memory(a))
+        self.buf.set_res(0, _memory(self.res))
+        self.lock = threading.Lock()
+
+    def __call__(self, X, Z, p, U, t) -> np.ndarray:
+        """Outputs ``(n, nout)`` at ``n <= size`` rows (the rest of the block repeats the last)."""
+        n = len(t)
+        with self.lock:
+            for a, v in zip(self.args[:2] + self.args[3:], (X, Z, U, np.reshape(t, (n, 1)))):
+                if a.shape[0]:
+                    a[:, :n] = v.T
+                    a[:, n:] = v[-1:].T
+            self.args[2][:] = p
+            self.trigger()
+            return self.res[:, :n].T.copy()
+
+
+def _output_block(dae: Dae, jit_opts: Mapping | None = None, size: int = _OUT_CHUNK) -> _OutputBlock:
+    """The cached :class:`_OutputBlock` of ``dae`` (one per size and JIT setting)."""
     key = ("out", id(dae), size, repr(sorted((jit_opts or {}).items())))
     hit = _CACHE.get(key)
     if hit is not None and hit[0] is dae:
         return hit[1]
-    s = dae.symbols()
-    g = ca.Function("out", [s["x"], s["z"], s["p"], s["u"], s["t"]], [s["out"]])
-    gm = g.map("out_map", "serial", size, [2], [])
-    if jit_opts:
-        X, Zs, P, Us, T = (ca.MX.sym(n, *sh) for n, sh in
-                           (("x", (dae.size("x"), size)), ("z", (dae.size("z"), size)),
-                            ("p", (dae.size("p"), 1)), ("u", (dae.size("u"), size)),
-                            ("t", (1, size))))
-        gm = ca.Function("out_map_jit", [X, Zs, P, Us, T], [gm(X, Zs, P, Us, T)], dict(jit_opts))
-    _CACHE[key] = (dae, gm)
-    return gm
+    ob = _OutputBlock(dae, jit_opts, size)
+    _CACHE[key] = (dae, ob)
+    return ob
 
 
 def evaluate_outputs(dae: Dae, X: np.ndarray, Z: np.ndarray, p: np.ndarray, U: np.ndarray,
                      t: np.ndarray, jit_opts: Mapping | None = None, size: int = _OUT_CHUNK) -> np.ndarray:
     """Outputs ``(n, nout)`` at the rows of states ``X``, ``Z``, inputs ``U`` and times ``t``,
-    with one parameter vector ``p`` (passed once per chunk of times, never replicated)."""
+    with one parameter vector ``p`` (passed once per block of ``size`` times, never replicated)."""
     n = len(t)
     if n == 0 or dae.size("out") == 0:
         return np.zeros((n, dae.size("out")))
-    gm = _output_map(dae, jit_opts, size)
-    pad = (-n) % size
-
-    def padded(A, width):
-        A = np.asarray(A, float).reshape(n, width)
-        return np.vstack([A, np.repeat(A[-1:], pad, axis=0)]) if pad else A
-
-    Xp, Zp, Up = padded(X, dae.size("x")), padded(Z, dae.size("z")), padded(U, dae.size("u"))
-    tp = padded(t, 1)
+    ob = _output_block(dae, jit_opts, size)
+    p = np.asarray(p, float).ravel()
+    rows = [(np.asarray(A, float).reshape(n, w)) for A, w in
+            ((X, dae.size("x")), (Z, dae.size("z")), (U, dae.size("u")))]
+    t = np.asarray(t, float).ravel()
     res = []
-    for j in range(0, n + pad, size):
-        sl = slice(j, j + size)
-        res.append(np.asarray(gm(Xp[sl].T, Zp[sl].T, p, Up[sl].T, tp[sl].T)).T)
-    return np.vstack(res)[:n]
+    for j in range(0, n, size):
+        sl = slice(j, min(j + size, n))
+        res.append(ob(rows[0][sl], rows[1][sl], p, rows[2][sl], t[sl]))
+    return np.vstack(res)
 
 
 def _refine_failed_chunk(err, F, dae, grid, pc, X, Z, out, U, j0, j1, u_mode, opts, t_end) -> int:
@@ -476,6 +562,7 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
     p_start = pv.copy()
     wall = 0.0
     jit_opts = {k: opts[k] for k in ("jit", "compiler", "jit_options", "jit_cleanup") if k in opts}
+    integrators: dict = {}
     for c in chunks(t, bounds, chunk_steps):
         j0, j1, grid = c.j0, c.j1, c.grid
         pc = with_window(pv, grid[0], grid[-1])
@@ -485,7 +572,11 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
                     pv[dae.index("p", name)] = val
                 pc = with_window(pv, grid[0], grid[-1])
             Z[j0] = consistent_z(dae, X[j0], pc, U[j0], t[j0], Z[j0])
-        F = chunk_integrator(dae, grid - grid[0], u_mode, opts)
+        rel = grid - grid[0]
+        key = (len(rel), rel.round(12).tobytes())     # one integrator per chunk shape
+        F = integrators.get(key)
+        if F is None:
+            F = integrators[key] = _buffered(chunk_integrator(dae, rel, u_mode, opts))
         tic = _time.perf_counter()
         try:
             res = call_chunk(F, dae, grid, t[-1], x0=X[j0], z0=Z[j0], p=np.r_[pc, grid[0]],

@@ -367,6 +367,7 @@ def _model_for(job: Job):
                           atol=job.atol, jit=job.jit, workers=1)
         sm = StormModel.build(case, s)
         _MODELS.clear()          # one model per worker at a time (memory)
+        _TABLES.clear()
         _MODELS[key] = sm
     return sm
 
@@ -402,7 +403,35 @@ def job_arguments(sm, job: Job) -> tuple[dict, object]:
             metocean_values(case.hull, env, job.sea_state.current_scale).items()}
     if job.model == "dual":
         over.update(rope_parameters(case, parts, "dual", _job_hull(sm, env)))
-    return over, forcing.windows(job.seed)
+    return over, _job_windows(sm, job, forcing)
+
+
+#: forcing tables a worker keeps (each ~20 MB for a 3-h run of the paper spar): the runs of one
+#: seed and sea state at other headings, rope models or damaged conditions reuse them
+_TABLES_KEPT = 2
+_TABLES: dict = {}
+
+
+def tables_key(job: Job) -> tuple:
+    """What a job's forcing tables depend on: the model, the seed and the wave and wind
+    fields of its sea state (not the heading, the current or the rope model, which are
+    graph parameters)."""
+    ss = job.sea_state
+    return (job.model_key(), job.seed, ss.Hs, ss.Tp, ss.gamma, ss.wind_speed)
+
+
+def _job_windows(sm, job: Job, forcing):
+    """Forcing windows of ``job`` (cached per worker, :data:`_TABLES_KEPT` table sets)."""
+    key = tables_key(job)
+    hit = _TABLES.pop(key, None)
+    if hit is not None and hit[0] is sm:
+        _TABLES[key] = hit                  # most recently used last
+        return hit[1]
+    w = forcing.windows(job.seed)
+    _TABLES[key] = (sm, w)
+    while len(_TABLES) > _TABLES_KEPT:
+        _TABLES.pop(next(iter(_TABLES)))
+    return w
 
 
 def _job_hull(sm, env):
@@ -433,6 +462,7 @@ def run_job(job: Job) -> dict:
         settings = _r(sm.settings, models=(job.model,), seeds=(job.seed,), breaks=brk)
         check_settings(settings, sm.parts.n_lines)
         t0 = time.perf_counter()
+        reused = tables_key(job) in _TABLES and _TABLES[tables_key(job)][0] is sm
         over, windows = job_arguments(sm, job)         # computes the seed's forcing tables
         x0 = job_start(sm, job)
         t1 = time.perf_counter()
@@ -442,6 +472,7 @@ def run_job(job: Job) -> dict:
         sm.options = run_sm.options        # a JIT fallback sticks for later jobs
         rec.update(status="ok", error="", **_run_statistics(r, job, sm.parts.n_lines),
                    timing={"model_s": t0 - tic, "tables_s": t1 - t0, "run_s": t2 - t1,
+                           "tables_reused": reused,
                            "integration_s": float(r.wall_s),
                            "cpu_s": time.process_time() - cpu})
     except Exception as err:  # noqa: BLE001 - a failed run is recorded, the sweep goes on
@@ -637,14 +668,16 @@ def run_sweep(jobs: Sequence[Job], executor=None, *, out: str | Path | None = No
     tic = time.perf_counter()
     own = executor is None and bool(todo)
     blas = single_thread_blas() if own else None
+    n_workers = 1
     if own:
-        executor = default_executor(workers or min(len(todo), os.cpu_count() or 1), warm=todo[:1])
+        n_workers = workers or min(len(todo), os.cpu_count() or 1)
+        executor = default_executor(n_workers, warm=todo[:1])
     if hasattr(executor, "get_executor"):         # a distributed.Client
         executor = executor.get_executor(pure=False)
     results: dict[str, dict] = dict(done)
     first = len(done)
     try:
-        futures = {executor.submit(run_job, j): j for j in todo}
+        futures = {executor.submit(run_job, j): j for j in submission_order(todo, n_workers)}
         for fut in as_completed(futures):
             job = futures[fut]
             try:
@@ -672,6 +705,24 @@ def run_sweep(jobs: Sequence[Job], executor=None, *, out: str | Path | None = No
             executor.shutdown(wait=True, cancel_futures=True)
             _restore_blas(blas)
     return [results[i] for i in ids]
+
+
+def submission_order(jobs: Sequence[Job], workers: int = 1) -> list[Job]:
+    """``jobs`` reordered so that the runs sharing forcing tables (:func:`tables_key`: one seed
+    and sea state at several headings, rope models, damaged conditions) follow each other,
+    ``workers`` table groups interleaved (so that, with runs of equal length, each worker
+    tends to keep to one group and reuse its tables). Order inside a group is kept."""
+    groups: dict = {}
+    for j in jobs:
+        groups.setdefault(tables_key(j), []).append(j)
+    lists = list(groups.values())
+    out: list[Job] = []
+    w = max(1, int(workers))
+    for k in range(0, len(lists), w):
+        batch = lists[k:k + w]
+        for i in range(max(len(g) for g in batch)):
+            out += [g[i] for g in batch if i < len(g)]
+    return out
 
 
 def _n_lines(jobs: Sequence[Job]) -> int:

@@ -372,3 +372,39 @@ def test_switch_between_user_grid_points_keeps_the_input_series():
     # k = 1 until 1.5, then 3: x = 1 - 1 - 2*0.5 - 3*(2*0.5) - 3*(3*1)
     ref = np.array([1.0, 0.0, -1.0, -4.0, -13.0])
     assert tol_units(r["j.x"], ref, RTOL, ATOL) <= 5
+
+
+# -- outputs evaluated in blocks of times (simulate's output path) ---------------------------
+def _output_block_model():
+    """Outputs mixing states, algebraic variables, a vector parameter, an input and time."""
+    x, z, u = sym("o", "x", 2), sym("o", "z"), sym("o", "u")
+    k, t = sym("o", "k", 3), time()
+    return assemble([Block("o", x={"x": x}, z={"z": z}, u={"u": u}, p={"k": k},
+                           ode={"x": ca.vertcat(-x[0], -x[1])}, alg={"r": z - u},
+                           out={"a": x[0] * z + k[0] * u + ca.sin(t),
+                                "b": ca.vertcat(k[1] * x[1] ** 2, k[2] * t * x[0] - z)},
+                           values={"x": [1.0, 1.0], "z": 0.0, "u": 0.0, "k": [1.0, 2.0, 3.0]})])
+
+
+@pytest.mark.parametrize("jit", [False, True])
+def test_outputs_in_blocks_match_the_closed_form_at_random_states(jit):
+    # evaluate_outputs fills blocks of `size` times (the last block padded) with one shared
+    # parameter vector; rows must come back in order, each with its own x, z, u, t and the
+    # parameters of THIS call (the block's buffers are reused between calls)
+    from symmoor.interrupts import jit_options
+    from symmoor.simulate import evaluate_outputs
+    dae = _output_block_model()
+    rng = np.random.default_rng(7)
+    n = 23                                      # 3 blocks of 8 minus one: padding exercised
+    X, Z, U, t = rng.normal(size=(n, 2)), rng.normal(size=(n, 1)), rng.normal(size=(n, 1)), \
+        np.sort(rng.uniform(0.0, 50.0, n))
+    opts = jit_options() if jit else None
+    for k in ([1.0, 2.0, 3.0], [-0.5, 4.0, 0.25]):
+        out = evaluate_outputs(dae, X, Z, np.array(k), U, t, opts, size=8)
+        x0, x1, z, u = X[:, 0], X[:, 1], Z[:, 0], U[:, 0]
+        ref = np.column_stack([x0 * z + k[0] * u + np.sin(t), k[1] * x1 ** 2,
+                               k[2] * t * x0 - z])
+        np.testing.assert_allclose(out, ref, rtol=1e-14, atol=1e-14)
+    # fewer rows than a block, and one row
+    np.testing.assert_allclose(evaluate_outputs(dae, X[:1], Z[:1], np.array(k), U[:1], t[:1],
+                                                opts, size=8), ref[:1], rtol=1e-14, atol=1e-14)
