@@ -8,6 +8,7 @@ Run from the repository root: PYTHONPATH=. python benchmarks/catenary.py   (last
 
 import json
 import math
+import os
 import time
 
 import numpy as np
@@ -57,29 +58,43 @@ def _moorpy():
     return catenary
 
 
+ROUNDS, CALLS = 9, 30
+
+
 def _case_times(catenary, mat, X, Z, L, cb, ha, sl):
-    """(scalar us, batched us per line, MoorPy us or None) for one case; the scalar and MoorPy
-    calls are interleaved over repeats (the machine's load changes between them), best of each."""
+    """(scalar us, batched us per line, MoorPy us or None, median over rounds of scalar/MoorPy)
+    for one case. The scalar and MoorPy calls alternate: ROUNDS rounds of CALLS calls of each,
+    so both see the same load; the per-call time is the minimum over the rounds (the least
+    disturbed), and the median of the rounds' ratios is a second, load-robust figure."""
     EA, w = mat
-    us = mp = math.inf
     CB = -ha if ha > 0 else cb
-    for _ in range(7):
-        us = min(us, best(lambda: solve_segment(X, Z, L, EA, w, cb, anchor_height=ha, seabed_slope_deg=sl),
-                          repeat=1, number=30) * 1e6)
+    ts, tm = [], []
+    for _ in range(ROUNDS):
+        ts.append(best(lambda: solve_segment(X, Z, L, EA, w, cb, anchor_height=ha, seabed_slope_deg=sl),
+                       repeat=1, number=CALLS) * 1e6)
         if catenary is not None:
-            mp = min(mp, best(lambda: catenary(X, Z, L, EA, w, CB=CB, alpha=sl), repeat=1, number=30) * 1e6)
+            tm.append(best(lambda: catenary(X, Z, L, EA, w, CB=CB, alpha=sl), repeat=1, number=CALLS) * 1e6)
     nb = 2000
     batch_us = best(lambda: solve_segments(np.full(nb, X), np.full(nb, Z), L, EA, w, cb, anchor_height=ha,
                                            seabed_slope_deg=sl), repeat=3) / nb * 1e6
-    return us, batch_us, (mp if catenary is not None else None)
+    if catenary is None:
+        return min(ts), batch_us, None, None
+    return min(ts), batch_us, min(tm), float(np.median([a / b for a, b in zip(ts, tm)]))
 
 
 def main():
     catenary = _moorpy()
+    load0 = os.getloadavg()
     rows = [(c[0],) + _case_times(catenary, *c[1:]) for c in CASES]
-    print(f"{'case':26s} {'scalar us':>10s} {'batched us':>11s} {'MoorPy us':>10s} {'scalar/MoorPy':>14s}")
-    for name, us, b, mp in rows:
-        ratio = f"{us / mp:14.2f}" if mp else f"{'-':>14s}"
+    load1 = os.getloadavg()
+    print(f"load average (1, 5, 15 min) at start {load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f}, after the cases "
+          f"{load1[0]:.2f} {load1[1]:.2f} {load1[2]:.2f}")
+    print(f"scalar and MoorPy calls alternate: {ROUNDS} rounds x {CALLS} calls each per case; us = minimum over "
+          "the rounds, 'median ratio' = median over the rounds of scalar/MoorPy")
+    print(f"{'case':26s} {'scalar us':>10s} {'batched us':>11s} {'MoorPy us':>10s} {'scalar/MoorPy':>14s} "
+          f"{'median ratio':>13s}")
+    for name, us, b, mp, med in rows:
+        ratio = f"{us / mp:14.2f} {med:13.2f}" if mp else f"{'-':>14s} {'-':>13s}"
         print(f"{name:26s} {us:10.1f} {b:11.2f} {mp if mp else float('nan'):10.1f} {ratio}")
     scal = [r[1] for r in rows]
     bat = [r[2] for r in rows]
@@ -105,7 +120,11 @@ def main():
     print(f"9 tables of the paper case, no cache, no reuse: {t9:9.3f} s; identical lines solved once {t9_reuse:.3f} s")
     out = {"cases": {name: {"scalar_us": round(us, 1), "batched_us": round(b, 3),
                             "moorpy_us": round(mp, 1) if mp else None,
-                            "scalar_over_moorpy": round(us / mp, 3) if mp else None} for name, us, b, mp in rows},
+                            "scalar_over_moorpy": round(us / mp, 3) if mp else None,
+                            "scalar_over_moorpy_median": round(med, 3) if mp else None}
+                     for name, us, b, mp, med in rows},
+           "loadavg_start": [round(v, 2) for v in load0], "loadavg_after_cases": [round(v, 2) for v in load1],
+           "timing": f"alternating, {ROUNDS} rounds x {CALLS} calls, minimum per call",
            "scalar_us_geomean": round(gm(scal), 1), "batched_us_geomean": round(gm(bat), 3),
            "moorpy_us_geomean": round(gm(mps), 1) if mps else None,
            "scalar_over_moorpy_geomean": round(gm(scal) / gm(mps), 3) if mps else None,

@@ -485,16 +485,22 @@ def _solve_batch(L, w, EA, P, X, Z, cb, max_strain, anchor_height, seabed_slope_
             arr[idx] = val
     reasons = {}
     line = None
-    for i in np.flatnonzero(~ok):
-        if line is None or not uniform:
-            line = _cs.Line(L[:, i], w[:, i], EA[:, i], P[:, i], cb, anchor_height, seabed_slope_deg)
-        g = None if guess is None else (float(np.asarray(guess[0]).ravel()[i]), float(np.asarray(guess[1]).ravel()[i]))
-        try:
-            s = _cs.solve(line, float(X[i]), float(Z[i]), max_strain, g)
-        except _cs.NotCovered as err:
-            reasons[int(i)] = str(err)
-            strain[i] = np.nan
-            continue
+    todo = np.flatnonzero(~ok)
+    one = (L[0, todo].tolist(), w[0, todo].tolist(), EA[0, todo].tolist()) if nseg == 1 else None
+    geo = (float(cb), float(anchor_height), float(seabed_slope_deg))
+    for m, (i, Xi, Zi) in enumerate(zip(todo.tolist(), X[todo].tolist(), Z[todo].tolist())):
+        s = _cs.solve_single(Xi, Zi, one[0][m], one[1][m], one[2][m], *geo) if one else None
+        if s is None or s.strain > max_strain:
+            if line is None or not uniform:
+                line = _cs.Line(L[:, i], w[:, i], EA[:, i], P[:, i], cb, anchor_height, seabed_slope_deg)
+            g = None if guess is None else (float(np.asarray(guess[0]).ravel()[i]),
+                                            float(np.asarray(guess[1]).ravel()[i]))
+            try:
+                s = _cs.solve(line, Xi, Zi, max_strain, g)
+            except _cs.NotCovered as err:
+                reasons[int(i)] = str(err)
+                strain[i] = np.nan
+                continue
         H[i], V[i], HA[i], VA[i], lg[i] = s.H, s.V, s.H_A, s.V_A, s.grounded
         K[i] = s.K
         ok[i] = True
@@ -671,6 +677,8 @@ class CatenaryResult:
     @cached_property
     def _points(self):
         line, sol, X, Z, n_points = self._detail
+        if type(line) is tuple:                 # the fast path defers building the line
+            line = _cs.Line(*line)
         (s, x, z), jH, jV = _cs.profile(line, sol, X, Z, n_points)
         return (np.array(s), np.array(x), np.array(z)), np.array(jH), np.array(jV)
 
@@ -692,8 +700,17 @@ class CatenaryResult:
 
 
 def _result(line, sol, X, Z, n_points) -> CatenaryResult:
-    return CatenaryResult(sol.H, sol.V, sol.H_A, sol.V_A, sol.grounded, np.array(sol.K), int(sol.iterations),
-                          sol.branch, (line, sol, X, Z, n_points))
+    """The frozen result, its fields set directly (the dataclass ``__init__`` costs a microsecond
+    of the scalar path); ``line`` is a :class:`catenary_scalar.Line` or its arguments."""
+    r = _new(CatenaryResult)
+    d = r.__dict__
+    d["H_fairlead"], d["V_fairlead"], d["H_anchor"], d["V_anchor"] = sol.H, sol.V, sol.H_A, sol.V_A
+    d["grounded_length"], d["stiffness"], d["iterations"] = sol.grounded, np.array(sol.K), int(sol.iterations)
+    d["branch"], d["_detail"] = sol.branch, (line, sol, X, Z, n_points)
+    return r
+
+
+_new = object.__new__
 
 
 def _check_scalar(L, w, EA, P, X, Z, cb, max_strain, anchor_height, seabed_slope_deg):
@@ -787,5 +804,13 @@ def solve_segment(span_x, span_z, length, EA, w, cb=0.0, *, anchor_height=0.0, s
     -------
     CatenaryResult
     """
-    return _solve_scalar([float(length)], [float(w)], [float(EA)], [], span_x, span_z, cb, max_strain,
-                         anchor_height, seabed_slope_deg, n_points)
+    X, Z, L, EA, w = float(span_x), float(span_z), float(length), float(EA), float(w)
+    fin = math.isfinite
+    if 0.0 < L < math.inf and 0.0 < EA < math.inf and fin(w) and fin(X) and X >= 0.0 and fin(Z) \
+            and fin(cb) and cb >= 0 and fin(anchor_height) and anchor_height >= 0 and max_strain > 0 \
+            and fin(seabed_slope_deg) and abs(seabed_slope_deg) <= MAX_SLOPE_DEG:
+        # closed-form branches in plain floats; everything else (and every error) below
+        sol = _cs.solve_single(X, Z, L, w, EA, float(cb), float(anchor_height), float(seabed_slope_deg))
+        if sol is not None and sol.strain <= max_strain:
+            return _result(([L], [w], [EA], None, cb, anchor_height, seabed_slope_deg), sol, X, Z, n_points)
+    return _solve_scalar([L], [w], [EA], [], X, Z, cb, max_strain, anchor_height, seabed_slope_deg, n_points)

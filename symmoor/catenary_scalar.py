@@ -1139,3 +1139,91 @@ def _vert_dz(Vb, w, EA, u):
         return dz - u
     s0 = -Vb / w
     return dz + math.copysign(u - s0, Vu) + math.copysign(s0, Vb)
+
+
+# --------------------------------------------------------------------------------------------
+# single segment: closed-form branches without the general machinery (speed)
+# --------------------------------------------------------------------------------------------
+def solve_single(X, Z, L, w, EA, cb=0.0, ha=0.0, slope_deg=0.0) -> Solution | None:
+    """One segment ``(L, w, EA)`` in a closed-form branch: the same :class:`Solution` (strain
+    set) as ``solve(Line([L], [w], [EA], None, cb, ha, slope_deg), X, Z)``, or ``None`` when the
+    inputs are not plainly in one of those branches (lying on the seabed stretched or slack,
+    slack hang and slack U on a seabed that holds it, taut vertical line); :func:`solve` then
+    decides (Newton branches, refusals and their messages, the strain limit)."""
+    if slope_deg == 0.0:
+        ca, sa, t = 1.0, 0.0, 0.0
+    else:
+        a = math.radians(slope_deg)
+        ca, sa, t = math.cos(a), math.sin(a), math.tan(a)
+    cbe = cb if ha == 0.0 else 0.0
+    held = ca * cbe >= abs(sa)
+    hB = Z + ha - X * t
+    tolz = 1e-12 * (L + abs(X) + abs(Z))
+    if hB <= tolz:
+        if ha != 0.0 or hB < -tolz or w < 0.0 or not held:
+            return None
+        return _single_seabed(X / ca, L, w, EA, cbe, ca, sa, t)
+    if ha > 0.0 and hB < ha:
+        return None                               # solved from the fairlead end (_reverse)
+    # slack: vertical hang from the fairlead (and from a raised anchor), the rest lying
+    a2 = w / (2.0 * EA)
+    full = a2 * L * L + L                         # height a hang of the whole line reaches
+    if w > 0.0 and full >= hB and (ha == 0.0 or full >= ha):
+        if not held and (ha > 0.0 or X > 0.0):
+            return None                           # slides, or piles at the fairlead
+        lB = min(2.0 * hB / (1.0 + math.sqrt(1.0 + 4.0 * a2 * hB)), L)
+        lA = min(2.0 * ha / (1.0 + math.sqrt(1.0 + 4.0 * a2 * ha)), L) if ha > 0.0 else 0.0
+        lying = L - lB - lA
+        Dfeet = X / ca
+        if lying >= 0.0 and lying >= Dfeet * (1.0 - 1e-14):
+            kvB = w / (2.0 * a2 * lB + 1.0)
+            VA = -(w * lA) if ha > 0.0 else 0.0
+            pieces = [("anchor", 0.0, VA)]
+            if ha > 0.0:
+                pieces.append(("vert", 0, lA, VA))
+            if lying > 0.0:
+                pieces.append(("heap", 0, lying, lying, Dfeet))
+            pieces.append(("vert", 0, lB, 0.0))
+            out = Solution(0.0, w * lB, 0.0, VA, [[0.0, 0.0], [-t * kvB, kvB]], lying, "slack", pieces, 0,
+                           [[0.0, 0.0], [0.0, 0.0]])
+            kvA = w / (2.0 * a2 * lA + 1.0) if ha > 0.0 else 0.0
+            out.dB_ha, out.dA_ha = (0.0, kvB), (0.0, -kvA)
+            out.strain = max(w * lA / EA, w * lB / EA)
+            return out
+    if X > 0.0:
+        return None                               # Newton branches
+    # vertical line (X = 0, no slack hang): taut everywhere in closed form, else the general solve
+    c = L / EA
+    VA = (Z - (L + 0.5 * w * L * L / EA)) / c
+    Vt = VA + w * L
+    if not (VA > 0.0 and Vt > 0.0) or abs(0.5 * (VA + Vt) * L / EA + L - Z) > 1e-12 * (L + abs(Z)):
+        return None
+    S = abs(math.log(Vt / VA) / w) if w != 0.0 else L / VA
+    kx = 1.0 / (S + c)
+    out = Solution(0.0, Vt, 0.0, VA, [[kx, 0.0], [0.0, 1.0 / c]], 0.0, "vertical",
+                   [("anchor", 0.0, VA), ("vert", 0, L, VA)], 0, [[kx, 0.0], [0.0, 1.0 / c]])
+    out.strain = max(VA, Vt) / EA
+    return out
+
+
+def _single_seabed(D, L, w, EA, cbe, ca, sa, t):
+    """One segment lying on a seabed that holds it (``D`` the along-slope span): slack, or
+    stretched with the friction ``r = w (sin a + cb cos a)`` per metre taking up the tension
+    toward the anchor (reaching zero before it when the stretch is small)."""
+    if D <= L:
+        return Solution(0.0, 0.0, 0.0, 0.0, [[0.0, 0.0], [-t * w, w]], L, "seabed-slack",
+                        [("anchor", 0.0, 0.0), ("heap", 0, L, L, D)], 0, [[0.0, 0.0], [0.0, 0.0]])
+    r = w * (sa + cbe * ca)
+    E = D - L                                       # stretch
+    if r > 0.0 and E < 0.5 * r * L * L / EA:        # tension zero over part of the line
+        T = math.sqrt(2.0 * r * EA * E)
+        TA, k, kA = 0.0, r * EA / T, 0.0
+    else:                                           # D = L + (T L - r L^2 / 2) / EA
+        T = EA * E / L + 0.5 * r * L
+        TA = T - r * L
+        k = kA = EA / L
+    out = Solution(T * ca, T * sa, TA * ca, TA * sa, [[k * ca * ca, k * ca * sa], [k * sa * ca, k * sa * sa]],
+                   L, "seabed", [("anchor", TA * ca, TA * sa), ("bed", 0, L, T, r)], 0,
+                   [[kA * ca * ca, kA * ca * sa], [kA * sa * ca, kA * sa * sa]])
+    out.strain = T / EA
+    return out
