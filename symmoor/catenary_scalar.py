@@ -131,6 +131,7 @@ class Line:
         self.held = self.ca * self.cbe >= abs(self.sa)       # zero-tension line stays put
         self.W = sum(wi * Li for wi, Li in zip(self.w, self.L)) + sum(self.P)
         self.seen: set = set()          # reasons met while iterating (for the error message)
+        self.u_warm = None              # (kind, index, u / u_max) of the last U-shape inner solve
 
     def reversed(self) -> Line:
         """The same line seen from the other end (anchor height 0, slope mirrored, no friction)."""
@@ -341,7 +342,10 @@ class Line:
         umax = self._weight_below(H, Vt, kind, k)
         # bracketed Newton on u (weight of the anchor-side hanging piece): rho(u) = h_a
         lo, hi = 0.0, umax
-        u = 0.5 * umax
+        warm = self.u_warm             # start where the last evaluation (a nearby H, V_B) ended
+        u = warm[2] * umax if warm is not None and warm[0] == kind and warm[1] == k else 0.5 * umax
+        if not 0.0 < u < umax:
+            u = 0.5 * umax
         for _ in range(100):
             r = self._u_shape(H, VB, Vt, kind, k, u, None, flags)
             f = r[7] - self.ha
@@ -358,7 +362,11 @@ class Line:
             if hi - lo <= 1e-15 * umax:
                 break
             u = un
-        r = self._u_shape(H, VB, Vt, kind, k, u, pieces, flags)
+        else:
+            r = None
+        self.u_warm = (kind, k, u / umax)
+        if pieces is not None or r is None:
+            r = self._u_shape(H, VB, Vt, kind, k, u, pieces, flags)
         X, gX, Z, gZ, HA, gHA, VAh, rho, grho, gVA = r
         # implicit differentiation: du/d(H, V) = -rho_(H,V) / rho_u
         dudH, dudV = -grho[0] / grho[2], -grho[1] / grho[2]
@@ -819,6 +827,48 @@ def _guess(line: Line, X, Z):
     return max(H0, 1e-8 * (abs(W) + 1.0)), V0
 
 
+def _u_guess(line: Line, X, Z):
+    """U-shape guess for a raised anchor: the equivalent uniform line, inextensible, on a flat
+    seabed, each end hanging as a catenary that leaves the seabed tangentially (a piece rising
+    h has length ``l = sqrt(h^2 + 2 h c)`` and span ``c asinh(l / c)``, ``c = H / w``), the rest
+    lying straight: the ``c`` that closes the span (monotone; regula falsi in log c). ``(H, V_B)``,
+    or ``None`` when no such shape exists (slack, taut, or the ends' pieces use the whole line)."""
+    Lt = line.Lt
+    w = line.W / Lt
+    ha, hB = line.ha, Z + line.ha - X * line.t
+    if w <= 0.0 or X >= Lt or Lt - ha - hB - X >= 0.0:
+        return None
+
+    def f(e):
+        c = math.exp(e)
+        la, lb = math.sqrt(ha * ha + 2.0 * ha * c), math.sqrt(hB * hB + 2.0 * hB * c)
+        return c * (math.asinh(la / c) + math.asinh(lb / c)) + Lt - la - lb - X, la, lb
+
+    a, b = math.log(1e-9 * Lt), math.log(1e3 * Lt)
+    fa, fb = f(a)[0], f(b)[0]
+    if not fa < 0.0 < fb:
+        return None
+    side = 0
+    for _ in range(60):
+        e = b - fb * (b - a) / (fb - fa)
+        fe, la, lb = f(e)
+        if abs(fe) <= 1e-10 * Lt or b - a <= 1e-12:
+            break
+        if fe > 0.0:
+            b, fb = e, fe
+            if side == -1:
+                fa *= 0.5
+            side = -1
+        else:
+            a, fa = e, fe
+            if side == 1:
+                fb *= 0.5
+            side = 1
+    if la + lb >= Lt:
+        return None
+    return w * math.exp(e), w * lb
+
+
 def _eval(line, H, V, X, Z):
     try:
         x, z, J = line.fwd(H, V)[:3]
@@ -875,6 +925,10 @@ def _susp_solution(line: Line, X, Z, guess=None):
         starts.append(guess)
     H0, V0 = _guess(line, X, Z)
     starts += [(H0, V0), (10.0 * H0, V0), (0.1 * H0, V0)]
+    if line.ha > 0.0:
+        u = _u_guess(line, X, Z)
+        if u is not None:
+            starts.insert(len(starts) - 3, u)
     if X < 1e-2 * line.Lt:
         try:
             v = _vertical(line, Z)
@@ -985,6 +1039,7 @@ def solve(line: Line, X, Z, max_strain=0.25, guess=None) -> Solution:
     :class:`NotCovered` with the reason when no solution of the model exists."""
     hB = Z + line.ha - X * line.t
     tolz = 1e-12 * (line.Lt + abs(X) + abs(Z))
+    line.u_warm = None                  # each solve on its own (a reused line gives the same answer)
     if hB < -tolz:
         raise NotCovered(f"the fairlead is {-hB:.6g} m below the seabed")
     if line.ha > 0.0 and tolz < hB < line.ha:

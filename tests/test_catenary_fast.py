@@ -161,3 +161,27 @@ def test_fast_path_keeps_the_strain_limit_and_the_errors():
         solve_segment(300.0, 0.0, -300.0, 1e8, 100.0)
     with pytest.raises(CatenaryError, match="anchor_height"):
         solve_segment(300.0, 0.0, 300.0, 1e8, 100.0, anchor_height=-1.0)
+
+
+def test_u_shape_starts_from_the_inextensible_u_guess():
+    # raised anchor, the middle resting on a flat seabed: the inextensible U-shape guess (both
+    # ends' catenaries leaving the seabed tangentially) is within 10 % of the elastic
+    # chain's H, so Newton needs few iterations (it took 8 from the chord guess)
+    rng = np.random.default_rng(7)
+    n_u = 0
+    for _ in range(40):
+        ha = rng.uniform(5.0, 100.0)
+        Z = rng.uniform(-0.5 * ha, 200.0)
+        X = rng.uniform(0.8, 0.97) * 1000.0
+        try:
+            r = solve_segment(X, Z, 1000.0, 1.38e9, 2740.0, anchor_height=ha)
+        except CatenaryError:
+            continue
+        if r.branch != "U-shape" or Z + ha < ha:        # (lower fairlead: solved reversed)
+            continue
+        n_u += 1
+        g = cs._u_guess(cs.Line([1000.0], [2740.0], [1.38e9], None, 0.0, ha, 0.0), X, Z)
+        assert g is not None and g[0] == pytest.approx(r.H_fairlead, rel=0.1), (X, Z, ha)
+        assert g[1] == pytest.approx(r.V_fairlead, rel=0.1), (X, Z, ha)
+        assert r.iterations <= 4, (X, Z, ha, r.iterations)
+    assert n_u >= 10
