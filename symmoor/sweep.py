@@ -603,9 +603,11 @@ def dask_executor(scheduler: str = "local", workers: int | None = None):
                 logging.getLogger().getEffectiveLevel() > logging.DEBUG:
             logging.getLogger(name).setLevel(logging.WARNING)
     if scheduler == "local":
+        # one single-threaded process per core; memory_limit=0: no spilling to disk, pausing
+        # or restarting of a worker by memory use (a run holds ~100-200 MiB)
+        one = {k: "1" for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")}
         cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
-                               processes=True, dashboard_address=":0",
-                               env={"OPENBLAS_NUM_THREADS": "1"})
+                               processes=True, dashboard_address=":0", memory_limit=0, env=one)
         client = Client(cluster)
 
         def close():
@@ -674,6 +676,8 @@ def run_sweep(jobs: Sequence[Job], executor=None, *, out: str | Path | None = No
         executor = default_executor(n_workers, warm=todo[:1])
     if hasattr(executor, "get_executor"):         # a distributed.Client
         executor = executor.get_executor(pure=False)
+    if not own:
+        n_workers = _executor_workers(executor)
     results: dict[str, dict] = dict(done)
     first = len(done)
     try:
@@ -705,6 +709,18 @@ def run_sweep(jobs: Sequence[Job], executor=None, *, out: str | Path | None = No
             executor.shutdown(wait=True, cancel_futures=True)
             _restore_blas(blas)
     return [results[i] for i in ids]
+
+
+def _executor_workers(executor) -> int:
+    """How many jobs ``executor`` runs at once, where it says (a Dask executor: the threads of
+    its cluster's workers; a process or thread pool: its size), else 1."""
+    client = getattr(executor, "_client", None)
+    try:
+        if client is not None:
+            return max(1, sum(client.nthreads().values()))
+        return max(1, int(getattr(executor, "_max_workers", 1)))
+    except Exception:  # noqa: BLE001 - only an ordering hint
+        return 1
 
 
 def submission_order(jobs: Sequence[Job], workers: int = 1) -> list[Job]:
