@@ -27,7 +27,13 @@ What is measured (the last printed line is one JSON object of the figures):
   wall and CPU times (``run_wall_s_*``, ``run_cpu_s_*``) tell whether the cores were free.
 * ``overhead_fraction``: mean over the sequential jobs of (job wall time - IDAS integration
   time) / job wall time: forcing tables of the seed and sea state, parameters, outputs,
-  statistics (goal <= 0.10 for 3-h runs once compiled).
+  statistics (goal <= 0.10 for 3-h runs once compiled). A worker keeps the forcing tables
+  of its last seeds (``symmoor.sweep._TABLES``), so the second heading of a seed reuses
+  them: ``overhead_fraction_fresh_tables`` / ``_reused_tables`` split the mean by that
+  (``tables_reused_runs`` of the jobs reused), ``tables_fraction`` and
+  ``outputs_and_rest_fraction`` (outputs, statistics, chunk bookkeeping) split the overhead.
+* ``cpu_per_run_ratio_pool`` / ``_dask``: CPU seconds per run in the workers over those in
+  this process (about 1 when nothing oversubscribes the cores, whatever the load).
 * ``big_sweep_*``: ``symmoor sweep`` on the shipped example ``kim2010_sweep.toml`` (8 seeds x
   4 headings x intact / line 9 broken = 64 three-hour runs) on the default executor, end to
   end (model build, compile, runs, design checks and figures), in a fresh folder.
@@ -104,13 +110,21 @@ def main() -> int:
     out["tables_fraction"] = sum(t["tables_s"] / r["wall_s"] for t, r in zip(tm, recs)) / n
     out["outputs_and_rest_fraction"] = sum((t["run_s"] - t["integration_s"]) / r["wall_s"]
                                            for t, r in zip(tm, recs)) / n
+    # a worker keeps the forcing tables of the last seeds: the runs of a seed at its second
+    # heading reuse them (as the runs of one seed at other headings/conditions of a sweep do)
+    reused = [t["tables_reused"] for t in tm]
+    out["tables_reused_runs"] = sum(reused)
+    for flag, key in ((False, "overhead_fraction_fresh_tables"), (True, "overhead_fraction_reused_tables")):
+        f = [x for x, u in zip(fr, reused) if u == flag]
+        out[key] = sum(f) / len(f) if f else None
     out["run_wall_s_sequential"] = per_run(recs, "wall_s")
     out["run_cpu_s_sequential"] = per_run(recs, "cpu_s")
     out["integration_s_sequential"] = [round(r["integration_s"], 2) for r in recs]
     print(f"sequential: {n} runs in {seq:.1f} s = {out['runs_per_min_sequential']:.2f} runs/min; "
           f"overhead {100 * out['overhead_fraction']:.1f} % of a run (forcing tables "
           f"{100 * out['tables_fraction']:.1f} %, outputs and statistics "
-          f"{100 * out['outputs_and_rest_fraction']:.1f} %)", flush=True)
+          f"{100 * out['outputs_and_rest_fraction']:.1f} %); {out['tables_reused_runs']} of {n} runs "
+          f"reused their seed's tables", flush=True)
 
     jobs = pool_of(2)
     tic = time.perf_counter()
@@ -120,6 +134,9 @@ def main() -> int:
     out["runs_per_min_pool"] = 60.0 * n / pool
     out["run_wall_s_pool"], out["run_cpu_s_pool"] = per_run(recs, "wall_s"), per_run(recs, "cpu_s")
     out["speedup_pool"] = out["runs_per_min_pool"] / out["runs_per_min_sequential"]
+    # CPU seconds per run in the workers over those in this process: ~1 when the workers do
+    # the same work (no thread oversubscription), whatever share of the cores they got
+    out["cpu_per_run_ratio_pool"] = sum(out["run_cpu_s_pool"]) / sum(out["run_cpu_s_sequential"])
     print(f"process pool ({args.workers}): {n} runs in {pool:.1f} s = "
           f"{out['runs_per_min_pool']:.2f} runs/min, x{out['speedup_pool']:.2f}", flush=True)
 
@@ -140,6 +157,7 @@ def main() -> int:
     out["runs_per_min_dask"] = 60.0 * n / dask
     out["run_wall_s_dask"], out["run_cpu_s_dask"] = per_run(recs, "wall_s"), per_run(recs, "cpu_s")
     out["speedup_dask"] = out["runs_per_min_dask"] / out["runs_per_min_sequential"]
+    out["cpu_per_run_ratio_dask"] = sum(out["run_cpu_s_dask"]) / sum(out["run_cpu_s_sequential"])
     print(f"Dask LocalCluster ({args.workers}): start {out['dask_start_s']:.1f} s, warm-up "
           f"{out['dask_warmup_s']:.1f} s; {n} runs in {dask:.1f} s = "
           f"{out['runs_per_min_dask']:.2f} runs/min, x{out['speedup_dask']:.2f}", flush=True)

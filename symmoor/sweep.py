@@ -604,10 +604,13 @@ def dask_executor(scheduler: str = "local", workers: int | None = None):
             logging.getLogger(name).setLevel(logging.WARNING)
     if scheduler == "local":
         # one single-threaded process per core; memory_limit=0: no spilling to disk, pausing
-        # or restarting of a worker by memory use (a run holds ~100-200 MiB)
+        # or restarting of a worker by memory use (a run holds ~100-200 MiB); no statistical
+        # profiler thread sampling the worker every 10 ms
+        import dask
         one = {k: "1" for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")}
-        cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
-                               processes=True, dashboard_address=":0", memory_limit=0, env=one)
+        with dask.config.set({"distributed.worker.profile.enabled": False}):
+            cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
+                                   processes=True, dashboard_address=":0", memory_limit=0, env=one)
         client = Client(cluster)
 
         def close():

@@ -35,7 +35,7 @@ def mpm_vs_limit(out: Path, res: dict) -> Path | None:
     if not conds:
         return None
     n = max(ln["line"] for g in res["groups"] for ln in g["lines"])
-    fig, ax = subplots(figsize=(8, 4))
+    fig, ax = subplots(figsize=(9.5, 4))
     w = 0.8 / len(conds)
     for k, c in enumerate(conds):
         mpm, lim = np.full(n, np.nan), np.full(n, np.nan)
@@ -54,7 +54,7 @@ def mpm_vs_limit(out: Path, res: dict) -> Path | None:
     ax.set_xlabel("line")
     ax.set_ylabel("tension [kN]")
     ax.set_title(f"Most probable maximum tension vs the {res['standard']} limit")
-    ax.legend(fontsize=8, loc="lower right")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))    # clear of the bars
     ax.grid(axis="y", alpha=0.3)
     return _save(fig, out / "mpm_vs_limit.png")
 
@@ -116,6 +116,11 @@ def watch_circle(out: Path, res: dict, rows) -> Path | None:
         r = pct / 100 * depth
         ax.plot(r * np.cos(th), r * np.sin(th), color="0.7", lw=0.7)
         ax.text(r * 0.707, r * 0.707, f"{pct} %", fontsize=7, color="0.4")
+    limits = {g["offset"]["limit_percent"] for g in res["groups"]
+              if g.get("offset") and g["offset"].get("limit_percent") is not None}
+    for pct in sorted(limits):
+        r = pct / 100 * depth
+        ax.plot(r * np.cos(th), r * np.sin(th), "r--", lw=1.0, label=f"offset limit {pct:g} %")
     ax.plot(0, 0, "k+")
     ax.set_aspect("equal")
     ax.set_xlabel("x offset [m]")
