@@ -30,6 +30,10 @@ import math
 
 __all__ = ["Line", "solve", "Solution", "NotCovered"]
 
+#: one piece of a solved profile: its kind ("anchor", "vert", "susp", "bed", "pile", "heap",
+#: "clump") and its numbers (segment index, length, forces), as the profile code reads them
+Piece = tuple[str, float, float, *tuple[float, ...]]
+
 _GL = [(0.5 * (1.0 + t), 0.5 * w) for t, w in zip(
     (-0.9739065285171717, -0.8650633666889845, -0.6794095682990244, -0.4333953941292472,
      -0.1488743389816312, 0.1488743389816312, 0.4333953941292472, 0.6794095682990244,
@@ -545,7 +549,8 @@ def _slack(line: Line, X, hB):
     if hb is None:
         return None
     sB, VB, kvB, pB, _ = hb
-    sA, VA, kvA, pA = 0.0, 0.0, 0.0, []
+    pA: list[Piece] = []
+    sA, VA, kvA = 0.0, 0.0, 0.0
     if line.ha > 0.0:
         rev = line.reversed()
         ha_ = _hang(rev, line.ha)
@@ -564,7 +569,7 @@ def _slack(line: Line, X, hB):
     if lying < 0.0 or lying < Dfeet * (1.0 - 1e-14):
         return None
     # the lying part: segments between the feet must press on the seabed and stay put
-    pieces = [("anchor", 0.0, VA)] + pA
+    pieces: list[Piece] = [("anchor", 0.0, VA), *pA]
     s = 0.0
     for j in range(line.n):
         a, b = max(s, sA), min(s + line.L[j], sB)
@@ -637,7 +642,7 @@ def _slack_slide(line: Line, X, hB):
         T += Pb * (-sa - cbe * ca)
     if not done:
         return None
-    pieces = [("anchor", T * ca, T * sa)]
+    pieces: list[Piece] = [("anchor", T * ca, T * sa)]
     for j, l, T0, r in reversed(bed):
         pieces.append(("bed", j, l, T0, r))
     pieces.append(("pile", bed[-1][0], sB - lt))
@@ -724,7 +729,7 @@ def _vertical(line: Line, Z):
     kx = 1.0 / (S + c) if S != math.inf else 0.0
     K = [[kx, 0.0], [0.0, 1.0 / dz]]
     VB = VA + line.W
-    pieces = [("anchor", 0.0, VA)]
+    pieces: list[Piece] = [("anchor", 0.0, VA)]
     V = VA
     for i in range(line.n):
         if i:
@@ -752,7 +757,7 @@ def _on_seabed(line: Line, X):
                             ("reversed", r.pieces), 0, mir(r.K))
     elif D <= line.Lt:
         kv = line.w[-1]
-        pieces = [("anchor", 0.0, 0.0)] + [("heap", j, line.L[j], line.Lt, D) for j in range(n)]
+        pieces: list[Piece] = [("anchor", 0.0, 0.0)] + [("heap", j, line.L[j], line.Lt, D) for j in range(n)]
         return Solution(0.0, 0.0, 0.0, 0.0, [[0.0, 0.0], [-t * kv, kv]], line.Lt, "seabed-slack",
                         pieces, 0, [[0.0, 0.0], [0.0, 0.0]])
     c = sum(L / EA for L, EA in zip(line.L, line.EA))
@@ -785,9 +790,9 @@ def _on_seabed(line: Line, X):
     k = 1.0 / dd
     K = [[k * ca * ca, k * ca * sa], [k * sa * ca, k * sa * sa]]
     kA = dTA * k
-    bp = []
+    bp: list[Piece] = []
     line._bed(T, [1.0], items, set(), bp)
-    pieces = [("anchor", TA * ca, TA * sa)] + list(reversed(bp))
+    pieces = [("anchor", TA * ca, TA * sa), *reversed(bp)]
     return Solution(T * ca, T * sa, TA * ca, TA * sa, K, line.Lt, "seabed", pieces, 0,
                     [[kA * ca * ca, kA * ca * sa], [kA * sa * ca, kA * sa * sa]])
 
@@ -891,8 +896,8 @@ def _susp_solution(line: Line, X, Z, guess=None):
             break
     else:
         return None, it_total
-    pieces = []
-    flags = set()
+    pieces: list[Piece] = []
+    flags: set[str] = set()
     x, z, J, HA, VA, gHA, gVA = line.fwd(H, V, pieces, flags)
     det = J[0][0] * J[1][1] - J[0][1] * J[1][0]
     K = [[J[1][1] / det, -J[0][1] / det], [-J[1][0] / det, J[0][0] / det]]

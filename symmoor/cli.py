@@ -253,13 +253,13 @@ def _convert(args: argparse.Namespace) -> int:
         return 0
     text = moordyn.case_toml(system, args.rest_from)
     if args.rest_from is not None:          # the whole case must load before it is written
-        with tempfile.TemporaryDirectory() as tmp:
-            probe = Path(tmp) / dst.name
+        with tempfile.TemporaryDirectory() as tmpdir:
+            probe = Path(tmpdir) / dst.name
             probe.write_text(text)
             load_case(probe)
-    tmp = dst.with_name(dst.name + ".part")
-    tmp.write_text(text)
-    tmp.replace(dst)
+    part = dst.with_name(dst.name + ".part")
+    part.write_text(text)
+    part.replace(dst)
     print(f"case file with the mooring of {src} ({len(system.mooring.lines)} lines) written to {dst}"
           + ("" if args.rest_from else "; add [hull] and [environment] before `symmoor run`"))
     for note in system.notes:

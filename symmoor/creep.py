@@ -52,7 +52,7 @@ from .errors import ModelError
 from .linear import equilibrium, linearize
 from .lineforce import line_force_block
 from .material import Wiechert
-from .mooring import fairlead_position
+from .mooring import LineSpec, fairlead_position
 from .tables import H_MARGIN, H_STEP, R_MARGIN, R_STEP, TableRangeWarning, _solve_table, cache_dir, line_grid
 
 __all__ = ["CreepTable", "build_creep_table", "creep_tables", "creep_line_block", "kelvin_arms",
@@ -178,7 +178,15 @@ class CreepTable:
     Tp: np.ndarray
     anchor: np.ndarray = field(default_factory=lambda: np.zeros(3))
     key: str = ""
-    line: object = None
+    line: LineSpec | None = None
+
+    @property
+    def spec(self) -> LineSpec:
+        """:attr:`line`, required (see :attr:`symmoor.tables.LineTable.spec`)."""
+        if self.line is None:
+            raise ModelError(f"creep table {self.name!r} was built without its LineSpec "
+                             f"(build it with creep_tables)")
+        return self.line
 
     @cached_property
     def interpolant(self) -> ca.Function:
@@ -332,7 +340,8 @@ def build_creep_table(line, cb: float = 0.0, *, r=None, h=None, e=None, span=Non
 
 def creep_tables(mooring, tables=None, **kw) -> tuple[CreepTable, ...]:
     """Creep tables of every line of ``mooring`` on the grids of its static ``tables`` (if given)."""
-    out, done = [], {}
+    out: list[CreepTable] = []
+    done: dict[tuple, CreepTable] = {}
     for i, line in enumerate(mooring.lines):
         grid = {"r": tables[i].r, "h": tables[i].h} if tables is not None else \
             {"span": mooring.span(line)}
@@ -396,7 +405,7 @@ def creep_line_block(name: str, ctable: CreepTable, fairlead_global, *, static_t
         ``tension_qs`` [N], ``force`` (3) [N], ``moment`` (3) [N m], ``creep`` (total creep
         strain) [-], ``range_ok``, ``range_margin`` [-].
     """
-    line = ctable.line
+    line = ctable.spec
     seg = line.segments[polyester_index(line)]
     ka = kelvin_arms(seg, arms)
     n = len(ka)
@@ -509,7 +518,7 @@ class DistributedLine:
     central differences. Independent of the tables and of the graph.
     """
 
-    line: object
+    line: LineSpec
     n: int
     cb: float = 0.0
 

@@ -83,7 +83,7 @@ def standard_factors(standard: str = "API RP 2SK", overrides: Mapping | None = N
             if not isinstance(v, Mapping) or set(v) - {"mean", "dynamic"}:
                 raise CaseError(f"design.factors.{k} must be {{mean = .., dynamic = ..}}, got {v!r}")
             f[k] = {**f[k], **{q: _positive(x, f"design.factors.{k}.{q}") for q, x in v.items()}}
-        f["source"] = f["source"] + " (factors overridden in the sweep file)"
+        f["source"] = f"{f['source']} (factors overridden in the sweep file)"
     return f
 
 

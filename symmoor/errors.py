@@ -22,6 +22,10 @@ class SolverError(SymmoorError, RuntimeError):
     t_reached: float | None = None
     #: the result up to the last good output (a ``simulate.SimResult``), when there is one
     partial: Any = None
+    #: the rope model, seed and likely cause of a failed storm run (``StormModel.explain``)
+    model: str | None = None
+    seed: int | None = None
+    cause: str | None = None
 
 
 class OutputError(SymmoorError, ValueError):

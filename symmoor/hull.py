@@ -346,41 +346,45 @@ class HullSpec:
         return cls(**kw)
 
 
-def _section_from_table(s: Table):
+def _section_from_table(s: Table) -> Tank | Truss:
     name = s.text("name")
     kind = s.text("type", choices=("tank", "truss"))
+    cd = s.number("drag_coefficient", 1.0, nonnegative=True)
+    ca_ = s.number("added_mass_coefficient", 1.0, nonnegative=True)
     if kind == "tank":
-        kw = {k: s.number(k, positive=True) for k in ("diameter", "length")}
-        for k in ("weight", "ballast_weight"):
-            kw[k] = s.number(k, 0.0, nonnegative=True)
-        kw["ballast_specific_gravity"] = s.number("ballast_specific_gravity", 3.0, positive=True)
-        kw["drag_coefficient"] = s.number("drag_coefficient", 1.0, nonnegative=True)
-        kw["added_mass_coefficient"] = s.number("added_mass_coefficient", 1.0, nonnegative=True)
-        if "inertia_coefficient" in s:
-            kw["inertia_coefficient"] = s.number("inertia_coefficient", nonnegative=True)
-        kw["n_strips"] = read_int(s, "n_strips", 8)
-        return Tank(name, **kw)
-    kw = {k: s.number(k, positive=True) for k in ("length", "leg_spacing", "leg_diameter",
-                                                    "brace_diameter")}
-    kw["weight"] = s.number("weight", 0.0, nonnegative=True)
-    kw["brace_length"] = s.number("brace_length", 0.0, nonnegative=True)
-    kw["leg_count"] = read_int(s, "leg_count", 4)
-    kw["drag_coefficient"] = s.number("drag_coefficient", 1.0, nonnegative=True)
-    kw["added_mass_coefficient"] = s.number("added_mass_coefficient", 1.0, nonnegative=True)
-    kw["n_strips"] = read_int(s, "n_strips", 6)
+        return Tank(name, diameter=s.number("diameter", positive=True),
+                    length=s.number("length", positive=True),
+                    weight=s.number("weight", 0.0, nonnegative=True),
+                    ballast_weight=s.number("ballast_weight", 0.0, nonnegative=True),
+                    ballast_specific_gravity=s.number("ballast_specific_gravity", 3.0, positive=True),
+                    drag_coefficient=cd, added_mass_coefficient=ca_,
+                    inertia_coefficient=(s.number("inertia_coefficient", nonnegative=True)
+                                         if "inertia_coefficient" in s else None),
+                    n_strips=read_int(s, "n_strips", 8))
+    geometry = {k: s.number(k, positive=True) for k in ("length", "leg_spacing", "leg_diameter",
+                                                         "brace_diameter")}
+    weight = s.number("weight", 0.0, nonnegative=True)
+    brace_length = s.number("brace_length", 0.0, nonnegative=True)
+    leg_count = read_int(s, "leg_count", 4)
+    n_strips = read_int(s, "n_strips", 6)
     depths = s.get("plate_depths", [])
     if not isinstance(depths, list) or not all(isinstance(x, float) for x in depths):
         raise CaseError(f"{s.where}.plate_depths_ft must be a list of depths, got {depths!r}")
-    plates = ()
+    plates: tuple[HeavePlate, ...] = ()
     if depths:
-        pkw = {"width": s.number("plate_width", positive=True),
-               "shape": s.text("plate_shape", "square", choices=("square", "disc")),
-               "weight": s.number("plate_weight", 0.0, nonnegative=True),
-               "drag_coefficient": s.number("plate_drag_coefficient", 1.2, nonnegative=True)}
-        if "plate_added_mass_coefficient" in s:
-            pkw["added_mass_coefficient"] = s.number("plate_added_mass_coefficient", positive=True)
-        plates = tuple(HeavePlate(d, **pkw) for d in depths)
-    return Truss(name, plates=plates, **kw)
+        width = s.number("plate_width", positive=True)
+        shape = s.text("plate_shape", "square", choices=("square", "disc"))
+        plate_weight = s.number("plate_weight", 0.0, nonnegative=True)
+        plate_cd = s.number("plate_drag_coefficient", 1.2, nonnegative=True)
+        plate_ca = (s.number("plate_added_mass_coefficient", positive=True)
+                    if "plate_added_mass_coefficient" in s else None)
+        plates = tuple(HeavePlate(d, width=width, shape=shape, weight=plate_weight,
+                                  added_mass_coefficient=plate_ca, drag_coefficient=plate_cd)
+                       for d in depths)
+    return Truss(name, geometry["length"], geometry["leg_spacing"], weight=weight, leg_count=leg_count,
+                 leg_diameter=geometry["leg_diameter"], brace_diameter=geometry["brace_diameter"],
+                 brace_length=brace_length, drag_coefficient=cd, added_mass_coefficient=ca_,
+                 plates=plates, n_strips=n_strips)
 
 
 def stack_from_table(t: Table, water_density: float = RHO_WATER) -> SectionStack:

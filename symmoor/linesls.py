@@ -175,7 +175,7 @@ def _fit(periods, k, k_qs, r0, tau0) -> tuple[float, float]:
     """IPOPT over ``x = (log(r - 1), log tau)``; a few deterministic starts, the best kept."""
     x = ca.MX.sym("x", 2)
     rm1, tau = ca.exp(x[0]), ca.exp(x[1])
-    f = 0
+    f = 0.0
     for T, kc in zip(periods, k):
         wt = 2 * np.pi / T * tau
         # k_qs (1 + (r-1) i wt / (1 + i wt)): real 1 + (r-1) wt^2/(1+wt^2), imag (r-1) wt/(1+wt^2)
@@ -207,7 +207,8 @@ def lumped_line_sls(case) -> list[LineSLS]:
     hit = _LUMPED.get(id(case))
     if hit is not None and hit[0] is case:
         return hit[1]
-    fits, done = [], {}
+    fits: list[LineSLS] = []
+    done: dict[tuple, LineSLS] = {}
     for i, ln in enumerate(case.mooring.lines):
         sig = (tuple(ln.segments),) + tuple(round(v, 6) for v in case.mooring.span(ln))
         if sig in done:

@@ -64,7 +64,7 @@ def motion_lines(summary: dict) -> list[str]:
             if isinstance(rows, dict):
                 lines.append(f"| {m} | not computed: {rows['error']} |")
                 continue
-            cell = {}
+            cell: dict[str, str] = {}
             for r in rows:
                 cell.setdefault(r["dof"], f"{r['natural_period_s']:.1f} "
                                            f"({100 * r['damping_ratio']:.1f})")

@@ -596,11 +596,14 @@ class SectionStack:
             dz = (top - zb) / n
             zc = zb + (np.arange(n) + 0.5) * dz
             if isinstance(s, Tank):
-                d, a, cm = s.drag_coefficient * s.diameter, s.added_mass_coefficient * s.area, s.c_m * s.area
+                width, added, inertia = (s.drag_coefficient * s.diameter, s.added_mass_coefficient * s.area,
+                                         s.c_m * s.area)
             else:
                 ah = s.member_area_per_height("horizontal")
-                d, a, cm = s.drag_width, s.added_mass_coefficient * ah, (1.0 + s.added_mass_coefficient) * ah
-            for c, v in zip(cols, (zc, np.full(n, dz), np.full(n, d), np.full(n, a), np.full(n, cm))):
+                width, added, inertia = (s.drag_width, s.added_mass_coefficient * ah,
+                                         (1.0 + s.added_mass_coefficient) * ah)
+            for c, v in zip(cols, (zc, np.full(n, dz), np.full(n, width), np.full(n, added),
+                                   np.full(n, inertia))):
                 c.append(v)
         z, dz, d, a, cm = (np.concatenate(c) for c in cols)
         order = np.argsort(-z)                    # from the surface down, like the cylinder

@@ -250,7 +250,7 @@ class StormModel:
     def explain(self, err: SolverError, model: str, seed: int) -> SolverError:
         """``err`` restated with the rope model, the seed and :meth:`failure_cause`; the new
         error carries ``model``, ``seed``, ``t_reached`` [s] and ``cause``."""
-        partial = getattr(err, "partial", None)
+        partial = err.partial
         cause = self.failure_cause(partial)
         last = f"last good output t = {partial.t[-1]:g} s" if partial is not None and len(partial.t) \
             else "no output"
@@ -259,7 +259,7 @@ class StormModel:
                   f"no table exit or large angle at the {last}"))
         e = SolverError(msg)
         e.model, e.seed, e.cause = model, int(seed), cause
-        e.t_reached = getattr(err, "t_reached", None)
+        e.t_reached = err.t_reached
         return e
 
 

@@ -398,7 +398,7 @@ def job_arguments(sm, job: Job) -> tuple[dict, object]:
     forcing = parts.forcing
     if job.sea_state.changes_tables():
         forcing = replace(forcing, env=env, _default={}, _cache={})
-    over = {f"hull.{k}": v for k, v in
+    over: dict[str, float | np.ndarray] = {f"hull.{k}": v for k, v in
             metocean_values(case.hull, env, job.sea_state.current_scale).items()}
     if job.model == "dual":
         over.update(rope_parameters(case, parts, "dual", _job_hull(sm, env)))
@@ -425,7 +425,7 @@ def run_job(job: Job) -> dict:
     """Run one job and return its result record (plain data); never raises for a failed run:
     the record then has ``status = "failed"`` and ``error``."""
     tic, cpu = time.perf_counter(), time.process_time()
-    rec = {"id": job.id, "job": _job_dict(job)}
+    rec: dict[str, object] = {"id": job.id, "job": _job_dict(job)}
     single_thread_blas()
     try:
         sm = _model_for(job)
@@ -483,7 +483,7 @@ def _openblas_libs() -> list:
     """``(set, get)`` thread-count functions of every OpenBLAS loaded in this process (Linux:
     from ``/proc/self/maps``; elsewhere none)."""
 
-    libs = []
+    libs: list[tuple[Callable[[int], object], Callable[[], int]]] = []
     try:
         paths = {ln.split()[-1] for ln in Path("/proc/self/maps").read_text().splitlines()
                  if "openblas" in ln.rsplit("/", 1)[-1].lower() and ".so" in ln}
@@ -670,7 +670,7 @@ def run_sweep(jobs: Sequence[Job], executor=None, *, out: str | Path | None = No
     finally:
         if own:
             executor.shutdown(wait=True, cancel_futures=True)
-            _restore_blas(blas)
+            _restore_blas(blas or [])
     return [results[i] for i in ids]
 
 

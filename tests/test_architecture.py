@@ -5,14 +5,15 @@
 * no import inside a function, except of an optional dependency (:data:`OPTIONAL`);
 * no ``matplotlib.use`` and no pyplot: figures are drawn on their own Agg canvas;
 * every module opens with a docstring naming its job;
-* ``mypy`` (configured in pyproject.toml, ``[tool.mypy]``) reports no error on the
-  public-API modules it lists.
+* ``mypy`` (configured in pyproject.toml, ``[tool.mypy]``) reports no error on the whole
+  package.
 """
 
 from __future__ import annotations
 
 import ast
 import os
+import tomllib
 from pathlib import Path
 
 from mypy import api as mypy_api
@@ -171,6 +172,9 @@ def test_mypy_sees_a_planted_annotation_error(tmp_path):
     assert status == 1 and "Found 2 errors" in report, report
 
 
-def test_public_api_modules_pass_mypy():
+def test_the_whole_package_passes_mypy():
+    config = tomllib.loads((PACKAGE.parent / "pyproject.toml").read_text())["tool"]["mypy"]
+    assert config["files"] == ["symmoor"]            # every module, not a chosen list
     report, status = _mypy()
-    assert status == 0 and "Success: no issues found" in report, report
+    n_modules = len(list(PACKAGE.rglob("*.py")))
+    assert status == 0 and f"Success: no issues found in {n_modules} source files" in report, report

@@ -186,7 +186,7 @@ class MoorDynSystem:
     """
 
     path: str
-    mooring: object
+    mooring: MooringSpec
     mooring_table: dict
     notes: list[str]
     segments: dict[str, list[int]]
@@ -316,9 +316,9 @@ def _line_types(rows, where) -> dict[str, LineType]:
         EI = _num(f[5], f"{what} EI")
         if EI != 0.0:
             raise _refuse(where, n, f"line type {name} EI {f[5]}", "bending stiffness")
+        Cd, Ca, CdAx, CaAx = (_num(f[k], f"{what} column {k + 1}") for k in range(6, 10))
         lt = LineType(name, _num(f[1], f"{what} Diam"), _num(f[2], f"{what} Mass/m"), EA, f[4], EI,
-                      *(_num(f[k], f"{what} column {k + 1}") for k in range(6, 10)),
-                      EA_D=EA_D, extra=tuple(f[10:]), row=n)
+                      Cd, Ca, CdAx, CaAx, EA_D=EA_D, extra=tuple(f[10:]), row=n)
         for extra, v in zip(("Cl",), lt.extra):
             if _num(v, f"{what} {extra}") != 0.0:
                 raise _refuse(where, n, f"line type {name} Cl {v}", "vortex-induced vibration")
@@ -346,7 +346,8 @@ def _bodies(rows, where) -> tuple[float, float, float] | None:
         if any(a != 0.0 for a in angles):
             raise _refuse(where, n, f"body {f[0]} orientation {f[5]} {f[6]} {f[7]} deg",
                           "a vessel body rotated at rest")
-        ref = tuple(_num(f[k], f"{where}:{n}: body {f[0]} column {k + 1}") for k in (2, 3, 4))
+        x0, y0, z0 = (_num(f[k], f"{where}:{n}: body {f[0]} column {k + 1}") for k in (2, 3, 4))
+        ref = (x0, y0, z0)
         if any(v != 0.0 for v in ref):
             raise _refuse(where, n, f"body {f[0]} at X0 Y0 Z0 = {f[2]} {f[3]} {f[4]} m",
                           "a vessel body away from the origin (symmoor's hull origin is the body "
@@ -569,6 +570,8 @@ def _seg_entry(lt: LineType, ln: MDLine, g, rho, meta, where) -> tuple[dict, lis
         e["grade"] = meta.get("grade", "R5")
         e["MBL_N"] = mbl
     else:
+        EA_D = lt.EA_D
+        assert EA_D is not None          # a polyester type is viscoelastic (checked above)
         BA_s = float(lt.BA.split("|")[0])
         if BA_s < 0:       # a damping ratio: MoorDyn's BA = -zeta (L/N) sqrt(EA m) per segment
             BA_s = -BA_s * ln.length / ln.nseg * math.sqrt(lt.EA * lt.mass)
@@ -578,9 +581,9 @@ def _seg_entry(lt: LineType, ln: MDLine, g, rho, meta, where) -> tuple[dict, lis
             raise CaseError(f"{where}:{lt.row}: line type {lt.name}: BA_s {lt.BA} must be positive "
                             f"for a viscoelastic line (relaxation time BA_s (EA_D - EA_s)/EA_D^2)")
         e["MBL_N"] = mbl
-        e["E0A_over_MBL"] = lt.EA_D / mbl
+        e["E0A_over_MBL"] = EA_D / mbl
         e["AEinf_over_MBL"] = lt.EA / mbl
-        e["tau_s"] = sls_tau(lt.EA, lt.EA_D, BA_s)
+        e["tau_s"] = sls_tau(lt.EA, EA_D, BA_s)
     e["EA_N"] = lt.EA
     e["mass_kgpm"] = lt.mass
     e["w_Npm"] = w
@@ -777,6 +780,9 @@ def write_moordyn_text(case, *, segment_length: float = 50.0, options: dict | No
             d = volume_diameter(s.mass, s.w, g, rho)
             tau = (taus or {}).get(ln.name, s.tau)
             if s.E0A is not None:
+                if tau is None:
+                    raise CaseError(f"line {ln.name}: segment {s.name} is viscoelastic but has no "
+                                    f"relaxation time tau")
                 EA, BA = f"{_g(s.EA)}|{_g(s.E0A)}", f"{_g(sls_damping(s.EA, s.E0A, tau))}|0"
             else:
                 EA, BA = _g(s.EA), str(dyn["BA"])
@@ -784,9 +790,9 @@ def write_moordyn_text(case, *, segment_length: float = 50.0, options: dict | No
                    _g(dyn["CdAx"]), _g(dyn["CaAx"]))
             meta = f"material={s.material} diameter_m={_g(s.diameter)} MBL_N={_g(s.MBL)}"
             name = s.name
-            k = 2
+            copy = 2
             while name in types and types[name] != (row, meta):
-                name, k = f"{s.name}_{k}", k + 1
+                name, copy = f"{s.name}_{copy}", copy + 1
             types[name] = (row, meta)
             type_of[(ln.name, j)] = name
     out = ["--------------------- MoorDyn Input File ------------------------------------",
@@ -796,7 +802,8 @@ def write_moordyn_text(case, *, segment_length: float = 50.0, options: dict | No
     for name, (_row, meta) in types.items():
         out.append(f"symmoor: type {name} {meta}")
     pid = 0
-    points, lines = [], []
+    points: list[tuple[int, str, np.ndarray]] = []
+    lines: list[tuple[int, str, int, int, float, int, str]] = []
     for ln in mooring.lines:
         a, fb = np.asarray(ln.anchor, float), np.asarray(ln.fairlead_body, float)
         joints = line_joints(mooring, ln, pose)
@@ -811,10 +818,10 @@ def write_moordyn_text(case, *, segment_length: float = 50.0, options: dict | No
             else:
                 pid += 1
                 points.append((pid, "Body1", fb))
-            dyn = system.dynamics.get((ln.name, j)) if system else None
-            nseg = dyn["nseg"] if dyn else max(1, math.ceil(s.length / segment_length))
+            given = system.dynamics.get((ln.name, j)) if system else None
+            nseg = given["nseg"] if given else max(1, math.ceil(s.length / segment_length))
             lines.append((len(lines) + 1, type_of[(ln.name, j)], start, pid, s.length, nseg,
-                          dyn["outputs"] if dyn else "-"))
+                          given["outputs"] if given else "-"))
             ids.append(len(lines))
         out.append(f"symmoor: line {ln.name} {','.join(map(str, ids))}")
     out += ["---------------------- LINE TYPES ----------------------------------------------------------",
@@ -834,8 +841,8 @@ def write_moordyn_text(case, *, segment_length: float = 50.0, options: dict | No
     out += ["---------------------- LINES -------------------------------------------------------------",
             "ID  LineType  AttachA  AttachB  UnstrLen  NumSegs  LineOutputs",
             "(#)  (name)  (ID)  (ID)  (m)  (-)  (-)"]
-    for row in lines:
-        out.append(f"{row[0]}  {row[1]}  {row[2]}  {row[3]}  {_g(row[4])}  {row[5]}  {row[6]}")
+    for lr in lines:
+        out.append(f"{lr[0]}  {lr[1]}  {lr[2]}  {lr[3]}  {_g(lr[4])}  {lr[5]}  {lr[6]}")
     opts = {"writeLog": "0", "g": _g(g), "rho": _g(rho), "WtrDpth": _g(mooring.water_depth)}
     if mooring.cb > 0:
         opts["FrictionCoefficient"] = _g(mooring.cb)

@@ -52,12 +52,18 @@ def _mark_breaks(ax, breaks, window=None):
 
 
 def time_history(outdir, runs, key: str, *, scale: float, ylabel: str, name: str, title: str,
-                 window=None, ylim=None, labels=None, breaks=(), ax=None) -> Path:
-    """One quantity of several runs against time; ``window`` = (t0, t1) [s]; ``breaks``: line
-    breaks to mark; ``ax``: draw into these axes instead of a new figure (returns None)."""
-    own = ax is None
-    if own:
-        fig, ax = subplots(figsize=(9, 3.6))
+                 window=None, ylim=None, labels=None, breaks=()) -> Path:
+    """One quantity of several runs against time, written to ``outdir/name``; ``window`` =
+    (t0, t1) [s]; ``breaks``: line breaks to mark."""
+    fig, ax = subplots(figsize=(9, 3.6))
+    _draw_history(ax, runs, key, scale=scale, ylabel=ylabel, title=title, window=window,
+                  ylim=ylim, labels=labels, breaks=breaks)
+    return _save(fig, Path(outdir) / name)
+
+
+def _draw_history(ax, runs, key: str, *, scale: float, ylabel: str, title: str, window=None,
+                  ylim=None, labels=None, breaks=()) -> None:
+    """Draw :func:`time_history` into the axes ``ax``."""
     for i, r in enumerate(runs):
         sel = slice(None) if window is None else (r.t >= window[0]) & (r.t <= window[1])
         lab = labels[i] if labels else r.model
@@ -73,9 +79,6 @@ def time_history(outdir, runs, key: str, *, scale: float, ylabel: str, name: str
     ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3)
     _legend_outside(ax)
-    if own:
-        return _save(fig, Path(outdir) / name)
-    return None
 
 
 def _window_text(w) -> str:
@@ -240,11 +243,10 @@ def _break_figures(outdir, sm, runs, intact, removed, summary, U: Units, paper: 
             ("surge", lu[1], f"surge [{lu[0]}]", "fig21_broken_surge.png", "surge", "21")):
         fig, axes = subplots(2, 1, figsize=(9, 6.4))
         pre = f"Fig {num}: " if paper else ""
-        time_history(None, order, key, scale=scale, ylabel=ylabel, name=nm, labels=labels,
-                     breaks=[b], ax=axes[0], title=f"{pre}{what}, {model} model, seed {seed}, whole run")
-        time_history(None, order, key, scale=scale, ylabel=ylabel, name=nm, labels=labels,
-                     breaks=[b], ax=axes[1], window=zoom,
-                     title=f"zoom {zoom[0]:g}-{zoom[1]:g} s around the break")
+        _draw_history(axes[0], order, key, scale=scale, ylabel=ylabel, labels=labels, breaks=[b],
+                      title=f"{pre}{what}, {model} model, seed {seed}, whole run")
+        _draw_history(axes[1], order, key, scale=scale, ylabel=ylabel, labels=labels, breaks=[b],
+                      window=zoom, title=f"zoom {zoom[0]:g}-{zoom[1]:g} s around the break")
         fig.tight_layout()
         out.append(Figure(_save(fig, Path(outdir) / nm),
                           f"{what.capitalize()} of the {model} model, seed {seed}: intact, line "

@@ -102,7 +102,7 @@ def watch_circle(out: Path, res: dict, rows) -> Path | None:
         x = np.array([float(r["offset_x_at_max_m"]) for r in rs])
         y = np.array([float(r["offset_y_at_max_m"]) for r in rs])
         ax.plot(x, y, ".", color=_COND_COLOURS[c], alpha=0.6, label=f"{c}: offset at max")
-        env = {}
+        env: dict[float, tuple[float, float]] = {}
         for r, xi, yi in zip(rs, x, y):
             h = r["heading_deg"]
             if h not in env or math.hypot(xi, yi) > math.hypot(*env[h]):
