@@ -5,7 +5,7 @@ Warnings (each a :class:`CaseWarning` naming the field):
 
 * a line's pretension outside 5-40 % of its MBL;
 * a line above 60 % of its MBL at rest: at the static equilibrium under the mean wind,
-  current and wave drift (:func:`symmoor.model.mean_offset`, static line stiffness);
+  current and wave drift (:func:`symmoor.model.mean_equilibrium`, static line stiffness);
 * a free-floating hull natural period (heave, roll, pitch) where the wave spectrum holds more
   than :data:`SPECTRUM_FRACTION` of its peak density (a wave-frequency resonance);
 * a fairlead at rest within :data:`EDGE_MARGIN` of its offset-tension table's edge (the
@@ -22,7 +22,7 @@ import numpy as np
 
 from .caseio import Table, read_toml
 from .display import Units
-from .model import build_parts, mean_offset
+from .model import build_parts, mean_equilibrium, pose_of
 from .units import SUFFIX_TO_SI
 
 __all__ = ["CaseWarning", "case_warnings", "interpreted_keys", "unit_rows", "rest_state",
@@ -105,7 +105,7 @@ def rest_state(case, parts=None) -> dict:
     ``natural_periods`` [s]."""
     parts = parts or build_parts(case, 60.0, window=None)
     hull = parts.hull()
-    q = mean_offset(parts, hull)
+    q = pose_of(mean_equilibrium(parts))
     rows = []
     for t in parts.tables:
         r, h = case.mooring.span(t.line, q)

@@ -3,7 +3,8 @@
 :func:`spar_model` assembles the hull, the tabulated environment and one line-force block per
 mooring line into one :class:`~symmoor.dae.Dae` for one rope model; :func:`mooring_model`
 the lines alone under a prescribed pose; :func:`spar_equilibrium` the mean-load equilibrium
-and :func:`dual_mean_tensions` the dual model's a-priori mean tensions. Rope properties
+of a spar model, :func:`mean_equilibrium` that of its static-rope graph (the dual model's
+a-priori mean position) and :func:`dual_mean_tensions` the dual model's a-priori mean tensions. Rope properties
 (``r0``, ``tau``), intact flags, load factors and the realisation's tables are parameters, so
 one built model serves every seed and rope setting (docs/architecture.md, docs/mooring.md).
 """
@@ -12,27 +13,26 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import casadi as ca
 import numpy as np
-from scipy.optimize import fsolve
 
 from .case import Case
 from .creep import creep_line_block, creep_tables
 from .dae import Block, Dae, assemble, sym
-from .environment import mean_drift_force
-from .errors import ModelError, SolverError
+from .environment import EnvironmentSpec, mean_drift_force
+from .errors import ModelError
 from .forcing import Forcing
 from .hull import HullModel, hull_forcing
 from .kinematics import DOF_UNITS, DOFS, fairlead_position
 from .linear import OperatingPoint, equilibrium
 from .lineforce import LINE_MODELS, general_values, line_force_block
 from .linesls import lumped_line_sls
-from .mooring import restoring_force, restoring_function
+from .mooring import warn_table_range
 from .tables import LineTables, build_tables
 
-__all__ = ["spar_model", "SparParts", "build_parts", "mean_offset", "rope_parameters",
+__all__ = ["spar_model", "SparParts", "build_parts", "mean_equilibrium", "pose_of", "rope_parameters",
            "mean_load_parameters", "spar_equilibrium", "dual_mean_tensions", "mooring_model",
            "line_blocks", "generalised_force", "FORCE_NAMES",
            "FORCING_MARGIN", "CHUNK_SPAN"]
@@ -86,35 +86,6 @@ def build_parts(case: Case, duration: float | None = None, *,
     return SparParts(case, tables, forcing, duration)
 
 
-def mean_offset(parts: SparParts, hull: HullModel) -> np.ndarray:
-    """Static equilibrium pose (6) under the a-priori mean load with static line stiffness.
-
-    This is the dual-stiffness model's a-priori mean position (theory §5.4): mean wind
-    (U^2 only), steady current drag and mean wave drift, balanced by the static mooring and
-    the hydrostatic restoring.
-    """
-    load = hull.mean_load().total
-    K_hs = hull.hydrostatic_stiffness()
-    free = [DOFS.index(d) for d in hull.dofs]
-    moor = restoring_function(parts.tables, "static")      # built once, called per iterate
-    # zero offset is in vertical balance: subtract the mooring's pull there
-    f0 = np.asarray(moor(np.zeros(6))[0]).ravel()
-
-    def residual(qf):
-        q = np.zeros(6)
-        q[free] = qf
-        f_moor = np.asarray(moor(q)[0]).ravel()
-        return (f_moor - f0 + load - K_hs @ q)[free] / 1e6
-
-    qf, info, ok, msg = fsolve(residual, np.zeros(len(free)), full_output=True, xtol=1e-12)
-    if ok != 1:
-        raise SolverError(f"no static equilibrium under the mean load {load[:2]} N: {msg}")
-    q = np.zeros(6)
-    q[free] = qf
-    restoring_force(parts.tables, q, "static")             # warns if a fairlead left its table
-    return q
-
-
 def spar_model(case: Case, rope_model: str = "sls", *, parts: SparParts | None = None,
                dofs: Sequence[str] | None = None) -> Dae:
     """The spar in its environment, with every line on the rope model ``rope_model``.
@@ -148,7 +119,8 @@ def spar_model(case: Case, rope_model: str = "sls", *, parts: SparParts | None =
     hull = parts.hull(dofs)
     T_bar = None
     if rope_model == "dual":
-        T_bar = dual_mean_tensions(parts, hull)
+        T_bar = dual_mean_tensions(parts, mean_equilibrium(parts, dae=spar_model(case, "static", parts=parts,
+                                                                                   dofs=dofs)))
     blocks = [parts.forcing.block()]
     lines = line_blocks(parts, rope_model, hull.pose, T_bar)
     blocks += lines
@@ -198,44 +170,95 @@ def lumped_line_parameters(case: Case, i: int) -> dict[str, float]:
     return {"r0": fit.r_line, "tau": fit.tau_line}
 
 
-def dual_mean_tensions(parts: SparParts, hull: HullModel) -> list[float]:
-    """Each line's a-priori mean tension T_bar [N]: the static-table tension at the mean offset
-    of :func:`mean_offset` (the dual-stiffness model, theory §5.4)."""
-    q_bar = mean_offset(parts, hull)
-    return [float(t.tension(*parts.case.mooring.span(t.spec, q_bar))) for t in parts.tables]
+def dual_mean_tensions(parts: SparParts, mean: OperatingPoint | None = None) -> list[float]:
+    """Each line's a-priori mean tension T_bar [N]: its tension at the a-priori mean position
+    ``mean`` (default :func:`mean_equilibrium` of the case's environment), the dual-stiffness
+    model of theory §5.4."""
+    mean = mean or mean_equilibrium(parts)
+    return [float(np.squeeze(mean[f"line{i + 1}.tension"])) for i in range(parts.n_lines)]
 
 
-def rope_parameters(case: Case, parts: SparParts, rope_model: str, hull: HullModel | None = None
-                    ) -> dict[str, np.ndarray]:
+def mean_equilibrium(parts: SparParts, *, dae: Dae | None = None, p=None,
+                     env: EnvironmentSpec | None = None) -> OperatingPoint:
+    """The a-priori mean position (theory §5.4): the equilibrium of the spar graph with static
+    lines under the mean loads, every line intact.
+
+    The mean loads are those of :func:`mean_load_parameters`: the mean wind ``1/2 rho_a C_s A
+    U(z_c)^2`` (gust tables zero), the steady current drag (wave tables zero), the mean wave
+    drift, and no wave force; the hull at rest, so that its velocity terms vanish. The only
+    difference to a closed-form balance of those loads is the graph's drag regularisation
+    ``|u| ~ sqrt(u^2 + 1e-6 m^2/s^2)``, below 1e-4 m in the mean offset.
+
+    Parameters
+    ----------
+    parts
+        Tables and forcing (:func:`build_parts`).
+    dae
+        A spar model built on ``parts``: ``static``, or the ``general`` graph (then set to the
+        static rope law by :func:`rope_parameters`). Default: a ``static`` model built here.
+    p
+        Further parameter values, e.g. a sweep job's metocean values ``hull.wind_mean_speed``.
+    env
+        Environment whose mean wave drift acts (default the one ``parts`` was built for).
+
+    Returns
+    -------
+    OperatingPoint
+        Pose by :func:`pose_of`, line tensions ``line<i>.tension`` [N].
+    """
+    case = parts.case
+    if dae is None:
+        dae = spar_model(case, "static", parts=parts)
+    pv: dict = {}
+    if dae.name == "spar_general":
+        pv.update(rope_parameters(case, parts, "static"))
+    elif dae.name != "spar_static":
+        raise ModelError(f"mean_equilibrium needs the static or the general spar model, got {dae.name!r}")
+    forcing = parts.forcing if env is None else replace(parts.forcing, env=env, _cache={})
+    pv.update(p or {})
+    op = spar_equilibrium(dae, parts, p=pv, drift=forcing)
+    warn_table_range(parts.tables, pose_of(op))          # a fairlead outside its line's table
+    return op
+
+
+def pose_of(op: OperatingPoint) -> np.ndarray:
+    """The hull pose (6) [m, rad] of an operating point of a spar model; frozen DOFs are 0."""
+    names = op.dae.names["x"]
+    return np.array([float(np.squeeze(op[f"hull.{d}"])) if f"hull.{d}" in names else 0.0
+                     for d in DOFS])
+
+
+def rope_parameters(case: Case, parts: SparParts, rope_model: str,
+                    T_bar: Sequence[float] | None = None) -> dict[str, np.ndarray]:
     """Parameter values that make a ``general`` spar model behave as ``rope_model``.
 
-    The dual model's a-priori mean tensions come from :func:`mean_offset`.
+    ``T_bar``: the dual model's a-priori mean tensions [N], one per line (default
+    :func:`dual_mean_tensions` of the case's environment).
     """
     n_arms = len(case.wiechert)
-    T_bar: Sequence[float | None] = [None] * parts.n_lines
-    if rope_model == "dual":
-        hull = hull or parts.hull()
-        T_bar = dual_mean_tensions(parts, hull)
+    if rope_model == "dual" and T_bar is None:
+        T_bar = dual_mean_tensions(parts)
     out: dict[str, np.ndarray] = {}
     for i, table in enumerate(parts.tables):
         line = table.spec
         lump = lumped_line_parameters(case, i) if rope_model == "sls" else {}
         vals = general_values(rope_model, n_arms, r0=lump.get("r0", line.r0),
                               tau=lump.get("tau", line.tau or 0.0),
-                              T_pre=line.pretension, T_bar=T_bar[i],
+                              T_pre=line.pretension, T_bar=None if T_bar is None else T_bar[i],
                               arms=case.wiechert_arms(line))
         for k, v in vals.items():
             out[f"line{i + 1}.{k}"] = np.atleast_1d(np.asarray(v, float))
     return out
 
 
-def mean_load_parameters(dae: Dae, forcing) -> dict[str, np.ndarray]:
+def mean_load_parameters(dae: Dae, forcing: Forcing) -> dict[str, np.ndarray]:
     """Forcing-table values that leave only the mean loads in the spar graph.
 
     Every ``env.<channel>`` table is zero, except ``env.drift_p``, whose value entries hold
-    ``sqrt(F_drift)`` (derivative entries 0) with ``F_drift`` the mean drift force
-    (:func:`symmoor.environment.mean_drift_force`): the graph's drift force ``p^2 + q^2`` is
-    then the mean drift. Mean wind and steady current drag are in the hull block.
+    ``sqrt(F_drift)`` (derivative entries 0) with ``F_drift`` the mean drift force of
+    ``forcing.env`` (:func:`symmoor.environment.mean_drift_force`): the graph's drift force
+    ``p^2 + q^2`` is then the mean drift. Mean wind and steady current drag are in the hull
+    block (the gust and wave tables being zero).
     """
     out: dict[str, np.ndarray] = {}
     for q in forcing.channels:
@@ -248,16 +271,19 @@ def mean_load_parameters(dae: Dae, forcing) -> dict[str, np.ndarray]:
     return out
 
 
-def spar_equilibrium(dae: Dae, parts: SparParts, *, p=None, fixed=None, tol: float = 1e-9
-                     ) -> OperatingPoint:
-    """Static equilibrium of a spar model under the mean loads (rope states relaxed), at t = 0.
+def spar_equilibrium(dae: Dae, parts: SparParts, *, p=None, fixed=None, tol: float = 1e-9,
+                     drift: Forcing | None = None) -> OperatingPoint:
+    """Static equilibrium of a spar model under the mean loads (rope states relaxed), at the
+    end of the start-up ramp (``t = environment.ramp_time``, 0 by default: the ramp then
+    multiplies the mean loads by 1).
 
     ``p``: further parameter values (e.g. ``{"line3.intact": 0.0}``). ``fixed``: states held
     (e.g. ``{"hull.yaw": 0.0}``); the paper case needs none, the lines restore yaw.
+    ``drift``: the forcing whose environment gives the mean drift (default ``parts.forcing``).
     """
-    pv = mean_load_parameters(dae, parts.forcing)
+    pv = mean_load_parameters(dae, drift or parts.forcing)
     pv.update(p or {})
-    return equilibrium(dae, pv, fixed=fixed, tol=tol)
+    return equilibrium(dae, pv, fixed=fixed, tol=tol, t=parts.forcing.env.ramp_time)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -291,7 +317,7 @@ def mooring_model(case: Case, rope_model: str = "sls", parts: SparParts | None =
     parts = parts or build_parts(case, 60.0, window=None)
     u = {d: sym("pose", d) for d in DOFS}
     pose = ca.vertcat(*u.values())
-    T_bar = dual_mean_tensions(parts, parts.hull()) if rope_model == "dual" else None
+    T_bar = dual_mean_tensions(parts) if rope_model == "dual" else None
     blocks = line_blocks(parts, rope_model, pose, T_bar)
     total = sum((generalised_force(b) for b in blocks), ca.MX.zeros(6))
     out = {k: total[i] for i, k in enumerate(FORCE_NAMES)}

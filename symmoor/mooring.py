@@ -35,7 +35,7 @@ from .tables import LineTables, build_tables
 
 __all__ = ["LineSpec", "MooringSpec", "rotation_matrix", "fairlead_position", "restoring_function",
            "restoring_force", "stiffness_matrix", "solve_anchor_radius", "KIM2010_MOORING",
-           "paper_mooring", "paper_tables", "pretensions", "restoring_curve", "line_profiles",
+           "paper_mooring", "paper_tables", "pretensions", "restoring_curve", "warn_table_range", "line_profiles",
            "line_force_block", "LINE_MODELS", "DOF"]
 
 #: embedded mooring fragment of the paper case (OMAE2010-20040)
@@ -390,21 +390,23 @@ def restoring_function(tables: LineTables, model: str = "static", intact=None) -
 def restoring_force(tables: LineTables, pose, model: str = "static") -> np.ndarray:
     """Generalized mooring force ``[F; M]`` [N, N m] at a numeric pose (6,)."""
     pose = np.asarray(pose, float)
-    _warn_range(tables, pose)
+    warn_table_range(tables, pose)
     return np.asarray(restoring_function(tables, model)(pose)[0]).ravel()
 
 
 def stiffness_matrix(tables: LineTables, pose=None, model: str = "static") -> np.ndarray:
     """6x6 mooring stiffness ``K = -d[F; M]/d(pose)`` [N/m, N, N m/rad] by automatic differentiation."""
     pose = np.zeros(6) if pose is None else np.asarray(pose, float)
-    _warn_range(tables, pose)
+    warn_table_range(tables, pose)
     f = restoring_function(tables, model)
     p = ca.MX.sym("p", 6)
     J = ca.Function("K", [p], [-ca.jacobian(f(p)[0], p)])
     return np.asarray(J(pose))
 
 
-def _warn_range(tables: LineTables, pose) -> None:
+def warn_table_range(tables: LineTables, pose) -> None:
+    """Warn (:class:`~symmoor.tables.TableRangeWarning`) for every fairlead that the numeric
+    ``pose`` (6) [m, rad] puts outside its line's table."""
     for t in tables:
         f = fairlead_position(pose, t.spec.fairlead_body)
         a = np.asarray(t.anchor)

@@ -44,7 +44,7 @@ from .linear import (LinearModel, OperatingPoint, complex_stiffness, equilibrium
 from .lineforce import LINE_MODELS
 from .material import complex_modulus
 from .model import (FORCE_NAMES, SparParts, build_parts, lumped_line_parameters,  # noqa: F401
-                    mean_load_parameters, mean_offset, mooring_model, rope_parameters,
+                    mean_load_parameters, mooring_model, pose_of, rope_parameters,
                     spar_equilibrium, spar_model)
 from .motions import mode_rows
 from .spectral import SpectralResponse, frequency_response  # noqa: F401
@@ -183,12 +183,6 @@ def spar_modes(case, rope_model: str = "sls", parts: SparParts | None = None, *,
         log.warning("no Eq 14 surge period for %s: %s", rope_model, err)
         T_N = float("nan")
     return SparModes(rope_model, op, lm, tuple(rows), T_N, m11)
-
-
-def pose_of(op: OperatingPoint) -> np.ndarray:
-    """The hull pose (6) [m, rad] of an operating point of a spar model; frozen DOFs are 0."""
-    names = op.dae.names["x"]
-    return np.array([op[f"hull.{d}"] if f"hull.{d}" in names else 0.0 for d in DOFS])
 
 
 # ---------------------------------------------------------------------------------------------
@@ -339,7 +333,7 @@ def storm_periods(sm) -> dict:
     without the Eq 14 surge period); :func:`symmoor.motions.mode_rows` gives the rows."""
     out: dict = {}
     for m in sm.settings.models:
-        p = {} if m == "creep" else rope_parameters(sm.case, sm.parts, m)
+        p = sm.rope_parameters(m)
         try:
             md = spar_modes(sm.case, m, sm.parts, dae=sm.dae_for(m), p=p, surge_from_stiffness=False)
             out[m] = mode_rows(md)

@@ -28,10 +28,11 @@ from .display import units as unit_system
 from .errors import CaseError, RunFailures, SolverError, SymmoorError
 from .interrupts import check, jit_options
 from .kinematics import DOFS
+from .linear import OperatingPoint
 from .linestats import (governing_line, is_paper_case, line_statistics, motion_statistics,
                         peaks_after_break)
-from .model import (CHUNK_SPAN, SparParts, build_parts, mean_offset, rope_parameters,
-                    spar_equilibrium, spar_model)
+from .model import (CHUNK_SPAN, SparParts, build_parts, dual_mean_tensions, mean_equilibrium, pose_of,
+                    rope_parameters, spar_equilibrium, spar_model)
 from .plots.storm import storm_figures
 from .report import write_report
 from .results import atomic_folder, statistics, write_csv, write_json
@@ -98,7 +99,7 @@ class StormModel:
     options: dict = field(default_factory=dict)
     build_s: float = 0.0
     creep_dae: Dae | None = None
-    _dual_x0: dict | None = field(default=None, repr=False)
+    _mean: dict = field(default_factory=dict, repr=False)
     failed: list = field(default_factory=list)
 
     def dae_for(self, model: str):
@@ -129,7 +130,7 @@ class StormModel:
         t = np.arange(0.0, s.duration + 0.5 * s.dt_out, s.dt_out)
         t = t[t <= s.duration + 1e-9]
         dae = self.dae_for(model)
-        p = {} if model == "creep" else rope_parameters(self.case, self.parts, model)
+        p = self.rope_parameters(model)
         for name, val in (overrides or {}).items():
             if name not in dae.names["p"]:
                 raise CaseError(f"override {name!r} is not a parameter of model {dae.name!r}")
@@ -152,17 +153,36 @@ class StormModel:
             out["x0"] = self.dual_start()
         return out
 
-    def dual_start(self, hull=None) -> dict:
-        """Initial hull state of the dual model: at rest at the a-priori mean offset
-        (:func:`symmoor.model.mean_offset`) of ``hull`` (default the case's hull; a sweep
-        passes the hull of its job's environment)."""
-        if hull is not None:
-            q = mean_offset(self.parts, hull)
-            return {f"hull.{d}": float(q[DOFS.index(d)]) for d in DOFS
-                    if f"hull.{d}" in self.dae.names["x"]}
-        if self._dual_x0 is None:
-            self._dual_x0 = self.dual_start(self.parts.hull())
-        return dict(self._dual_x0)
+    def mean_equilibrium(self, p: dict | None = None, env=None) -> OperatingPoint:
+        """The a-priori mean position of the dual model (:func:`symmoor.model.mean_equilibrium`)
+        on this model's ``general`` graph, solved once per ``(p, env)``: ``p`` the hull's
+        metocean parameter values and ``env`` the environment of the mean drift of a sweep job
+        (default the case's)."""
+        key = repr((sorted((k, np.asarray(v).tolist()) for k, v in (p or {}).items()), env))
+        op = self._mean.get(key)
+        if op is None:
+            op = self._mean[key] = mean_equilibrium(self.parts, dae=self.dae, p=p, env=env)
+        return op
+
+    def dual_start(self, p: dict | None = None, env=None) -> dict:
+        """Initial hull state of the dual model: at rest at the a-priori mean position
+        (:meth:`mean_equilibrium` of ``p`` and ``env``)."""
+        q = pose_of(self.mean_equilibrium(p, env))
+        return {f"hull.{d}": float(q[DOFS.index(d)]) for d in DOFS if f"hull.{d}" in self.dae.names["x"]}
+
+    def rope_parameters(self, model: str) -> dict[str, np.ndarray]:
+        """Parameter values that make :meth:`dae_for` ``(model)`` run ``model`` in the case's
+        environment: :func:`symmoor.model.rope_parameters` (:meth:`dual_parameters` for the
+        dual model); none for the creep graph."""
+        if model == "creep":
+            return {}
+        return self.dual_parameters() if model == "dual" else rope_parameters(self.case, self.parts, model)
+
+    def dual_parameters(self, p: dict | None = None, env=None) -> dict[str, np.ndarray]:
+        """:func:`symmoor.model.rope_parameters` of the dual model, its mean tensions at
+        :meth:`mean_equilibrium` of ``p`` and ``env``."""
+        T_bar = dual_mean_tensions(self.parts, self.mean_equilibrium(p, env))
+        return rope_parameters(self.case, self.parts, "dual", T_bar)
 
     def run(self, model: str, seed: int, progress: ProgressFn | None = None,
             overrides: dict | None = None, windows=None, x0: dict | None = None) -> Run:

@@ -40,8 +40,7 @@ import numpy as np
 from .case import embedded_case_path, load_case, read_toml
 from .designcheck import standard_factors
 from .errors import CaseError
-from .hull import HullModel, metocean_values
-from .model import rope_parameters
+from .hull import metocean_values
 from .settings import ROPE_MODELS, StormSettings, check_settings, parse_break
 from .simulate import simulate
 from .storm import StormModel
@@ -398,27 +397,25 @@ def job_arguments(sm, job: Job) -> tuple[dict, object]:
     forcing = parts.forcing
     if job.sea_state.changes_tables():
         forcing = replace(forcing, env=env, _default={}, _cache={})
-    over: dict[str, float | np.ndarray] = {f"hull.{k}": v for k, v in
-            metocean_values(case.hull, env, job.sea_state.current_scale).items()}
+    over: dict[str, float | np.ndarray] = dict(job_metocean(sm, job))
     if job.model == "dual":
-        over.update(rope_parameters(case, parts, "dual", _job_hull(sm, env)))
+        over.update(sm.dual_parameters(job_metocean(sm, job), env))
     return over, forcing.windows(job.seed)
 
 
-def _job_hull(sm, env):
-    """The case's hull in the environment ``env`` (the dual model's a-priori mean load)."""
-    parts = sm.parts
-    return HullModel(sm.case.hull, replace(parts.forcing, env=env, _cache={}), dofs=sm.case.dofs,
-                     mooring_vertical_pretension=parts.vertical_pretension())
+def job_metocean(sm, job: Job) -> dict[str, float]:
+    """The hull's :data:`~symmoor.hull.METOCEAN` parameter values of ``job``'s environment."""
+    env = job_environment(sm.case, job)
+    return {f"hull.{k}": v for k, v in metocean_values(sm.case.hull, env, job.sea_state.current_scale).items()}
 
 
 def job_start(sm, job: Job) -> dict | None:
     """Initial state of ``job``'s run: the dual model starts at rest at the a-priori mean
-    offset of the job's environment (:meth:`symmoor.storm.StormModel.dual_start`); ``None``
+    position of the job's environment (:meth:`symmoor.storm.StormModel.dual_start`); ``None``
     (the model's default start) otherwise."""
     if job.model != "dual":
         return None
-    return sm.dual_start(_job_hull(sm, job_environment(sm.case, job)))
+    return sm.dual_start(job_metocean(sm, job), job_environment(sm.case, job))
 
 
 def run_job(job: Job) -> dict:

@@ -1,7 +1,7 @@
 """Linear analysis of the paper's spar (issue 5, items 3-6).
 
 Reference values: the closed form of the lumped SLS line law (docs/mooring.md with
-Eqs 12-13 over AE_inf, theory §2.4), an independent static solve (``symmoor.model.mean_offset``, scipy
+Eqs 12-13 over AE_inf, theory §2.4), an independent static solve (``oracles.fsolve_mean_offset``, scipy
 fsolve on the numpy restoring force), and the Eq 14-style undamped period
 ``2 pi sqrt(M_11 / K_11)`` from ``symmoor.mooring.stiffness_matrix`` and
 ``HullModel.mass_matrix()``.
@@ -15,10 +15,13 @@ import pytest
 from symmoor.hull import HullModel
 from symmoor.kinematics import DOFS
 from symmoor.linear import linearize
-from symmoor.model import mean_offset, spar_model
+from symmoor.model import spar_model
 from symmoor.mooring import stiffness_matrix
 from symmoor import spar_linear as sl
 from symmoor import spectral
+from symmoor.model import dual_mean_tensions, mean_equilibrium, pose_of
+
+from oracles import fsolve_mean_offset, static_tensions
 
 
 @pytest.fixture(scope="module")
@@ -41,12 +44,29 @@ def _hull(case, parts):
 
 def test_equilibrium_matches_static_solve(case, parts, static_op):
     # independent: fsolve of hydrostatics + numpy restoring force + HullModel.mean_load()
-    q_ref = mean_offset(parts, _hull(case, parts))
+    q_ref = fsolve_mean_offset(parts, _hull(case, parts))
     q = sl.pose_of(static_op)
     assert static_op.residual < 1e-9
     assert abs(q[0] - q_ref[0]) <= 1e-6 * abs(q_ref[0])          # surge (-58.9 m)
     assert np.max(np.abs(q - q_ref)) <= 1e-5                      # m and rad
     assert q[0] < -50.0                                            # pushed toward -x
+
+
+def test_dual_mean_tensions_from_the_graph_match_the_fsolve_oracle(case, parts, static_op):
+    # the dual model's a-priori mean position and tensions come from the static-rope graph's
+    # equilibrium; the oracle balances HullModel.mean_load() (closed-form U^2 wind, current
+    # drag, mean drift) against the static tables with scipy fsolve (tests/oracles.py)
+    q_ref = fsolve_mean_offset(parts, _hull(case, parts))
+    T_ref = static_tensions(parts, q_ref)
+    op = mean_equilibrium(parts, dae=static_op.dae)
+    q = pose_of(op)
+    # the graph regularises |u| in the drag by 1e-3 m/s: 1e-6 of the surge (-58.9 m)
+    assert abs(q[0] - q_ref[0]) <= 1e-6 * abs(q_ref[0])
+    assert np.max(np.abs(q - q_ref)) <= 1e-5
+    T_bar = dual_mean_tensions(parts, op)
+    np.testing.assert_allclose(T_bar, T_ref, rtol=1e-6)
+    # the windward and leeward lines differ by far more than that tolerance
+    assert max(T_ref) / min(T_ref) > 1.5
 
 
 def test_mean_load_parameters_keep_only_the_mean_drift(case, parts, static_op):

@@ -13,11 +13,13 @@ from symmoor.environment import mean_drift_force
 from symmoor.errors import CaseError
 from symmoor.hull import HullModel
 from symmoor.linear import equilibrium
-from symmoor.model import build_parts, mean_offset, rope_parameters, spar_model
+from symmoor.model import build_parts, rope_parameters, spar_model
 from symmoor.results import atomic_folder
 from symmoor.simulate import Switch, simulate
 from symmoor.spar_linear import storm_periods
 from symmoor.storm import StormModel, StormSettings, check_settings, parse_break, write_results
+
+from oracles import fsolve_mean_offset
 
 
 @pytest.fixture(scope="module")
@@ -39,12 +41,12 @@ def calm(parts, drift: bool = True):
 
 def test_intact_equilibrium_matches_static_solve_of_tables(case, parts):
     # The DAE's equilibrium (CasADi rootfinder on the graph) against an independent numeric
-    # solve of the static tables (scipy fsolve on the catenary restoring force, mean_offset).
+    # solve of the static tables (scipy fsolve on the catenary restoring force, tests/oracles.py).
     dae = spar_model(case, "static", parts=parts)
     op = equilibrium(dae, p=calm(parts))
     hull = HullModel(case.hull, parts.forcing, dofs=case.dofs,
                      mooring_vertical_pretension=parts.vertical_pretension())
-    q = mean_offset(parts, hull)
+    q = fsolve_mean_offset(parts, hull)
     for i, d in enumerate(("surge", "sway", "heave", "roll", "pitch", "yaw")):
         # 0.1 mm: the graph regularises |u| in the drag
         assert float(np.squeeze(op[f"hull.{d}"])) == pytest.approx(q[i], abs=1e-4 if i < 3 else 1e-6), d
