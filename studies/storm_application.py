@@ -21,7 +21,8 @@ from pathlib import Path
 
 from symmoor.case import embedded_case_path, load_case
 from symmoor.spar_linear import storm_periods
-from symmoor.plots.storm import time_history
+from symmoor.linestats import force_surge
+from symmoor.plots.storm import storm_figures, time_history
 from symmoor.claims import break_rows, checks
 from symmoor.report import write_report
 from symmoor.results import atomic_folder, write_json
@@ -59,10 +60,10 @@ def main(quick: bool = False, outdir: str | Path | None = None, case: str | Path
                                              "window_s": list(window)}
                                   for tb, r in broken.items()}
     summary["checklist"] = rows
-    from symmoor.plots.storm import storm_figures
-
     with atomic_folder(outdir) as tmp:
-        figs = storm_figures(tmp, sm, runs, summary)
+        first = [r for r in runs if r.seed == sm.settings.seeds[0]]
+        figs = storm_figures(tmp, sm, runs, summary,
+                             force_surge=force_surge(first, sm.parts.tables, sm.settings.transient))
         order = [intact["sls"], *broken.values()]
         labels = ["intact"] + [f"line 9 broken at {tb:g} s" for tb in broken]
         figs.append(time_history(tmp, order, "tension_1", scale=LBF, ylabel="line 1 tension [lb]",

@@ -51,7 +51,9 @@ class Case:
     dofs
         Free rigid-body degrees of freedom.
     wiechert
-        Arms ``((r_k, tau_k), ...)`` of the ``wiechert`` line model, ``sum r_k = r0 - 1``.
+        Arms ``((r_k, tau_k), ...)`` of the ``wiechert`` line model (relative shares ``r_k``,
+        rescaled per line to ``sum r_k = r0 - 1`` by :meth:`wiechert_arms`); ``()`` when the
+        case file gives no ``[rope] wiechert_tau_s``.
     lumped
         ``[rope] lumped``: ``"material"`` (the ``sls`` model uses the polyester's r0 and tau,
         the paper's method) or ``"line"`` (each line's fitted line-level SLS,
@@ -77,11 +79,50 @@ class Case:
     creep_arms: str = "sls"
     defaults: tuple[str, ...] = ()
 
+    def check_models(self, models, where: str) -> None:
+        """One :class:`~symmoor.errors.CaseError` if ``models`` (rope model names, given by
+        ``where``) asks for the Wiechert arms and the case gives none."""
+        if not self.wiechert and "wiechert" in models:
+            raise CaseError(WIECHERT_MISSING.format(what=f"{where} lists the wiechert model"))
+
     def wiechert_arms(self, line: LineSpec) -> list[tuple[float, float]]:
-        """Wiechert arms of ``line``; their ``r_k`` are scaled so that ``sum r_k = r0 - 1``."""
+        """Wiechert arms of ``line``; their ``r_k`` are scaled so that ``sum r_k = r0 - 1``.
+
+        Raises :class:`~symmoor.errors.CaseError` naming ``rope.wiechert_tau_s`` when the case
+        gives no arms."""
+        if not self.wiechert:
+            raise CaseError(WIECHERT_MISSING.format(what="the wiechert line model needs them"))
         total = sum(r for r, _ in self.wiechert)
         scale = (line.r0 - 1.0) / total
         return [(r * scale, tau) for r, tau in self.wiechert]
+
+
+#: the one error of a case that asks for the Wiechert arms and gives none
+WIECHERT_MISSING = ("rope.wiechert_tau_s is missing: {what}, whose arms' relaxation times the case "
+                    "file must give ([rope] wiechert_tau_s = [...], docs/case-file.md)")
+
+
+def _wiechert_arms(rope: Table) -> tuple[tuple[float, float], ...]:
+    """``[rope] wiechert_r`` and ``wiechert_tau_s`` as arms ``((r_k, tau_k), ...)``; ``()`` when
+    the file gives no arm times (then no model may use them); equal shares when it gives the
+    times alone."""
+    tau = rope.get("wiechert_tau")
+    r = rope.get("wiechert_r")
+    if tau is None:
+        if r is not None:
+            raise CaseError(f"rope.wiechert_r = {r!r} needs rope.wiechert_tau_s, the arms' relaxation times")
+        return ()
+    if r is None and isinstance(tau, list):
+        r = [1.0] * len(tau)
+    if not (isinstance(r, list) and isinstance(tau, list) and len(r) == len(tau) and r):
+        raise CaseError(f"rope.wiechert_r and rope.wiechert_tau_s must be lists of equal length, "
+                        f"got {r!r} and {tau!r}")
+    for k, (rk, tk) in enumerate(zip(r, tau)):
+        if not (isinstance(rk, (int, float)) and rk > 0):
+            raise CaseError(f"rope.wiechert_r[{k}] must be positive, got {rk!r}")
+        if not (isinstance(tk, (int, float)) and tk > 0):
+            raise CaseError(f"rope.wiechert_tau_s[{k}] must be positive, got {tk!r}")
+    return tuple((float(a), float(b)) for a, b in zip(r, tau))
 
 
 def _choice(t, key: str, allowed: tuple[str, ...]) -> str:
@@ -108,16 +149,7 @@ def load_case(path: str | Path | None = None) -> Case:
             or len(set(dofs)) != len(dofs):
         raise CaseError(f"dofs must be distinct names among {list(DOF_NAMES)}, got {dofs!r}")
     rope = t.table("rope", optional=True)
-    r = rope.get("wiechert_r", [1.0, 1.0, 1.0])
-    tau = rope.get("wiechert_tau", [40.0, 120.0, 360.0])
-    if not (isinstance(r, list) and isinstance(tau, list) and len(r) == len(tau) and r):
-        raise CaseError(f"rope.wiechert_r and rope.wiechert_tau_s must be lists of equal length, "
-                        f"got {r!r} and {tau!r}")
-    for k, (rk, tk) in enumerate(zip(r, tau)):
-        if not (isinstance(rk, (int, float)) and rk > 0):
-            raise CaseError(f"rope.wiechert_r[{k}] must be positive, got {rk!r}")
-        if not (isinstance(tk, (int, float)) and tk > 0):
-            raise CaseError(f"rope.wiechert_tau_s[{k}] must be positive, got {tk!r}")
+    arms = _wiechert_arms(rope)
     case = Case(
         title=t.text("title", "untitled"), source=t.text("source", ""), path=str(path),
         mooring=MooringSpec.from_table(t.table("mooring")),
@@ -125,11 +157,14 @@ def load_case(path: str | Path | None = None) -> Case:
         environment=EnvironmentSpec.from_table(t.table("environment")),
         run=settings_from_table(t.table("run", optional=True)),
         dofs=tuple(d for d in DOF_NAMES if d in dofs),
-        wiechert=tuple((float(a), float(b)) for a, b in zip(r, tau)),
+        wiechert=arms,
         lumped=_choice(rope, "lumped", ("material", "line")),
         creep_arms=_choice(rope, "creep_arms", ("sls", "wiechert")))
     t.check_unused()
     check_settings(case.run, len(case.mooring.lines))     # [run] against the mooring, at load
+    case.check_models(case.run.models, "run.models")
+    if not arms and case.creep_arms == "wiechert":
+        raise CaseError(WIECHERT_MISSING.format(what='rope.creep_arms = "wiechert"'))
     return replace(case, defaults=tuple(t.defaulted(_ALTERNATIVES)))
 
 

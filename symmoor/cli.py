@@ -120,6 +120,7 @@ def _run(args: argparse.Namespace) -> int:
     if args.duration is not None and args.transient is None:
         names["transient"] = "--transient (default: a third of --duration)"
     check_settings(s, len(case.mooring.lines), names)
+    case.check_models(s.models, names["models"])
     if short:
         _progress(f"note: the run is shorter than the default transient; statistics after "
                   f"{s.transient:g} s (set --transient to choose)")

@@ -1,4 +1,5 @@
-"""Per-line and hull-motion statistics of storm runs, and the peaks after a line break (SI).
+"""Per-line and hull-motion statistics of storm runs, the peaks after a line break and the
+mooring force against surge (Fig 17's data) (SI).
 
 Plain post-processing of :class:`symmoor.storm.Run` series; the report, the console and
 ``summary.json`` show these numbers (``docs/cli.md`` lists the keys).
@@ -7,14 +8,17 @@ Plain post-processing of :class:`symmoor.storm.Run` series; the report, the cons
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from .caseio import embedded_case_path
+from .mooring import restoring_curve
+from .tables import LineTables
 
 __all__ = ["line_statistics", "governing_line", "motion_statistics", "peaks_after_break",
-           "is_paper_case", "API_SAFETY_FACTORS"]
+           "is_paper_case", "API_SAFETY_FACTORS", "ForceSurge", "force_surge"]
 
 #: API RP 2SK (3rd ed., 2005) minimum line safety factors MBL / max tension for a dynamic
 #: analysis: intact system 1.67, damaged (one line broken) 1.25, transient after a break 1.05
@@ -110,3 +114,48 @@ def is_paper_case(case) -> bool:
         return Path(case.path).read_bytes() == embedded_case_path().read_bytes()
     except OSError:
         return False
+
+
+@dataclass(frozen=True)
+class ForceSurge:
+    """The mooring force ``Fx`` against surge of storm runs (the paper's Fig 17), SI.
+
+    Attributes
+    ----------
+    surge
+        Surge grid [m] spanning the runs' surge after the transient (15 % margin, not past 0
+        when the runs stay at negative surge).
+    curves
+        ``{"static", "storm"}``: the quasi-static mooring force ``Fx`` on the grid [N]
+        (:func:`symmoor.mooring.restoring_curve`).
+    fits
+        Per run's rope model: the least-squares line ``Fx = k surge + b`` of the run's samples
+        after the transient, ``(k [N/m], b [N])``.
+    local
+        Per run's rope model: each curve's slope [N/m] at the run's mean surge (central
+        difference over +-0.5 m of the grid's linear interpolant).
+    """
+
+    surge: np.ndarray
+    curves: dict[str, np.ndarray]
+    fits: dict[str, tuple[float, float]]
+    local: dict[str, dict[str, float]]
+
+
+def force_surge(runs: Sequence, tables: LineTables, transient: float, n: int = 81) -> ForceSurge:
+    """:class:`ForceSurge` of ``runs`` (one per rope model, series ``surge`` and ``mooring_fx``)
+    on the static ``tables``, from ``t >= transient`` [s]."""
+    lo = min(float(np.min(_after(r, transient, "surge"))) for r in runs)
+    hi = max(float(np.max(_after(r, transient, "surge"))) for r in runs)
+    pad = 0.15 * (hi - lo)
+    x = np.linspace(lo - pad, min(hi + pad, 0.0 if hi <= 0 else hi + pad), n)
+    curves = {m: restoring_curve(x, m, tables) for m in ("static", "storm")}
+    fits, local = {}, {}
+    for r in runs:
+        xs, fs = _after(r, transient, "surge"), _after(r, transient, "mooring_fx")
+        k, b = np.polyfit(xs, fs, 1)
+        fits[r.model] = (float(k), float(b))
+        x0 = float(xs.mean())
+        local[r.model] = {m: float(np.interp(x0 + 0.5, x, c) - np.interp(x0 - 0.5, x, c))
+                          for m, c in curves.items()}
+    return ForceSurge(x, curves, fits, local)

@@ -141,23 +141,18 @@ def line_block(case: Case, parts: SparParts, i: int, fairlead, rope_model: str, 
     name = f"line{i + 1}"
     if rope_model == "creep":
         ct = creep_tables(case.mooring, parts.tables)[i]
-        arms = case.wiechert_arms(table.spec) if case_creep_arms(case) == "wiechert" else None
+        arms = case.wiechert_arms(table.spec) if case.creep_arms == "wiechert" else None
         return creep_line_block(name, ct, fairlead, static_table=table, reference=reference,
                                 arms=arms)
     line = table.spec
     kw: dict = {"r0": line.r0, "tau": line.tau, "T_pre": line.pretension}     # explicit line data
     if T_bar is not None:
         kw["T_bar"] = T_bar[i]
-    if rope_model in ("wiechert", "general"):
-        kw["arms"] = case.wiechert_arms(table.spec)
+    if rope_model == "wiechert" or (rope_model == "general" and case.wiechert):
+        kw["arms"] = case.wiechert_arms(table.spec)     # general without arms: one (the SLS) arm
     if rope_model == "sls":
         kw.update(lumped_line_parameters(case, i))
     return line_force_block(name, table, fairlead, rope_model, reference=reference, **kw)
-
-
-def case_creep_arms(case: Case) -> str:
-    """``[rope] creep_arms`` of the case: ``"sls"`` (default) or ``"wiechert"``."""
-    return case.creep_arms
 
 
 def lumped_line_parameters(case: Case, i: int) -> dict[str, float]:
@@ -235,7 +230,7 @@ def rope_parameters(case: Case, parts: SparParts, rope_model: str,
     ``T_bar``: the dual model's a-priori mean tensions [N], one per line (default
     :func:`dual_mean_tensions` of the case's environment).
     """
-    n_arms = len(case.wiechert)
+    n_arms = max(len(case.wiechert), 1)        # the general graph has one arm without the case's
     if rope_model == "dual" and T_bar is None:
         T_bar = dual_mean_tensions(parts)
     out: dict[str, np.ndarray] = {}
@@ -245,7 +240,8 @@ def rope_parameters(case: Case, parts: SparParts, rope_model: str,
         vals = general_values(rope_model, n_arms, r0=lump.get("r0", line.r0),
                               tau=lump.get("tau", line.tau or 0.0),
                               T_pre=line.pretension, T_bar=None if T_bar is None else T_bar[i],
-                              arms=case.wiechert_arms(line))
+                              arms=case.wiechert_arms(line) if case.wiechert or rope_model == "wiechert"
+                              else None)
         for k, v in vals.items():
             out[f"line{i + 1}.{k}"] = np.atleast_1d(np.asarray(v, float))
     return out

@@ -29,7 +29,7 @@ from .errors import CaseError, RunFailures, SolverError, SymmoorError
 from .interrupts import check, jit_options
 from .kinematics import DOFS
 from .linear import OperatingPoint
-from .linestats import (governing_line, is_paper_case, line_statistics, motion_statistics,
+from .linestats import (force_surge, governing_line, is_paper_case, line_statistics, motion_statistics,
                         peaks_after_break)
 from .model import (CHUNK_SPAN, SparParts, build_parts, dual_mean_tensions, mean_equilibrium, pose_of,
                     rope_parameters, spar_equilibrium, spar_model)
@@ -112,6 +112,7 @@ class StormModel:
 
 
         check_settings(settings, len(case.mooring.lines))
+        case.check_models(settings.models, "the models")
         tic = _t.perf_counter()
         parts = build_parts(case, settings.duration)
         dae = spar_model(case, "general", parts=parts)
@@ -553,8 +554,10 @@ def write_results(out, sm: StormModel, runs: Sequence[Run], *, figures: bool = T
                 cols.update({f"{r.model}.{q}": v for q, v in r.series.items()})
             write_csv(Path(tmp) / ("timeseries.csv" if k == 0 else f"timeseries_seed{seed}.csv"), cols)
         if figures:
+            first = [r for r in runs if r.seed == seeds[0]]
             figs = storm_figures(tmp, sm, runs, summary, units=U, paper=paper, intact=intact,
-                                 removed=removed)
+                                 removed=removed,
+                                 force_surge=force_surge(first, sm.parts.tables, sm.settings.transient))
             summary["figures"] = [f.name for f in figs]
             summary["figure_captions"] = {f.name: getattr(f, "caption", "") for f in figs}
         write_json(Path(tmp) / "summary.json", summary)

@@ -213,7 +213,7 @@ def tau_sweep(case, taus: Sequence[float], *, parts=None, duration: float = 1080
     return TauSweep(tuple(rows), float(duration), float(transient), int(seed), settings)
 
 
-def max_tension_sensitivity(case=None, tau: float = 120.0, *, storm=None, duration: float = 300.0,
+def max_tension_sensitivity(case=None, tau: float | None = None, *, storm=None, duration: float = 300.0,
                             transient: float = 100.0, seed: int = 1, line: int = 1,
                             h: float | None = 1.0, rtol: float = 1e-8, atol: float = 1e-8) -> dict:
     """``d max T_line / d tau`` of an SLS storm run from IDAS forward sensitivities, and a
@@ -230,7 +230,7 @@ def max_tension_sensitivity(case=None, tau: float = 120.0, *, storm=None, durati
     case
         The case (with ``storm``, may be ``None``).
     tau
-        Relaxation time [s] about which to differentiate.
+        Relaxation time [s] about which to differentiate (default the polyester's of ``line``).
     storm
         A built :class:`symmoor.storm.StormModel` (its settings' duration, transient and
         tolerances are then used); else built from ``duration``, ``transient``, ``rtol``, ``atol``.
@@ -248,7 +248,8 @@ def max_tension_sensitivity(case=None, tau: float = 120.0, *, storm=None, durati
         ``wall_sensitivity_s``, ``wall_fd_s``, ``series`` (``t``, ``tension``, ``dtension``).
     """
 
-    tau = _positive_taus([tau])[0]
+    if tau is not None:
+        tau = _positive_taus([tau])[0]
     if storm is None:
         if case is None:
             raise CaseError("max_tension_sensitivity needs a case or a built StormModel")
@@ -259,6 +260,8 @@ def max_tension_sensitivity(case=None, tau: float = 120.0, *, storm=None, durati
     n = storm.parts.n_lines
     if not 1 <= line <= n:
         raise CaseError(f"line must be 1..{n}, got {line}")
+    if tau is None:
+        tau = _positive_taus([storm.case.mooring.lines[line - 1].tau])[0]
     name = f"line{line}.tension"
     args = storm.simulation_arguments("sls", seed, _tau_overrides(storm, tau))
     direction = {}

@@ -16,6 +16,8 @@ from symmoor.caseio import embedded_case_path
 from symmoor.checkcase import EDGE_MARGIN, REST_LIMIT, case_warnings, rest_state
 from symmoor.cli import main
 from symmoor.display import UNIT_SYSTEMS
+from symmoor.errors import CaseError
+from symmoor.model import build_parts, rope_parameters, spar_model
 from symmoor.settings import StormSettings
 from symmoor.storm import StormModel, write_results
 
@@ -223,3 +225,19 @@ def test_check_command_prints_si_and_user_units_and_warnings(tmp_path, capsys):
     assert out.count("warning: mooring.line[") >= 6 and "pretension" in out
     assert main(["check", str(tmp_path / "missing.toml")]) == 1
     np.testing.assert_equal(UNIT_SYSTEMS["si"].label("force"), "kN")
+
+
+def test_a_case_without_wiechert_arms_runs_one_arm_and_refuses_the_wiechert_model():
+    # the tutorial case gives no [rope] wiechert_tau_s: the code holds no arm times of its own
+    c = case_module.load_case(TUTORIAL)
+    assert c.wiechert == ()
+    parts = build_parts(c, 60.0, window=None)
+    p = rope_parameters(c, parts, "sls")
+    tau = c.mooring.lines[0].tau
+    assert p["line1.tau"].tolist() == [tau] and p["line1.c2"].size == 1      # the SLS arm alone
+    dae = spar_model(c, "general", parts=parts)
+    assert dae.index("x", "line1.T_relax").stop - dae.index("x", "line1.T_relax").start == 1
+    for call in (lambda: spar_model(c, "wiechert", parts=parts),
+                 lambda: rope_parameters(c, parts, "wiechert")):
+        with pytest.raises(CaseError, match=r"^rope\.wiechert_tau_s is missing: the wiechert line model"):
+            call()

@@ -14,8 +14,7 @@ from types import SimpleNamespace
 import numpy as np
 
 from ..display import UNIT_SYSTEMS, Units
-from ..linestats import API_SAFETY_FACTORS
-from ..mooring import restoring_curve
+from ..linestats import API_SAFETY_FACTORS, ForceSurge
 from .canvas import subplots
 
 _COLOURS = {"static": "tab:blue", "storm": "tab:red", "dual": "tab:green", "sls": "k",
@@ -98,20 +97,17 @@ def _zoom_window(sm, rs, key, paper: bool) -> tuple[float, float]:
     return (t0, t0 + 2 * half)
 
 
-def _fig17(outdir, sm, rs, U: Units, seed, prefix) -> Figure:
+def _fig17(outdir, sm, rs, fsd: ForceSurge, U: Units, seed, prefix) -> Figure:
     """Mooring Fx against surge, one panel per rope model: the quasi-static static and storm
-    curves, the run's points (every k-th sample after the transient) and their fitted slope."""
+    curves, the run's points (every k-th sample after the transient) and their fitted slope
+    (``fsd``: :func:`symmoor.linestats.force_surge` of ``rs``)."""
     s = sm.settings
     n = len(rs)
     cols = min(n, 2)
     rows_ = int(np.ceil(n / cols))
     fig, axes = subplots(rows_, cols, figsize=(5.2 * cols, 3.6 * rows_), squeeze=False,
-                             sharex=True, sharey=True)
-    lo = min(float(np.min(r.series["surge"][r.t >= s.transient])) for r in rs)
-    hi = max(float(np.max(r.series["surge"][r.t >= s.transient])) for r in rs)
-    pad = 0.15 * (hi - lo)
-    x = np.linspace(lo - pad, min(hi + pad, 0.0 if hi <= 0 else hi + pad), 81)
-    curves = {m: restoring_curve(x, m, sm.parts.tables) for m in ("static", "storm")}
+                         sharex=True, sharey=True)
+    x = fsd.surge
     lu, fu = U.length, U.force
     for ax, r in zip(axes.flat, rs):
         keep = r.t >= s.transient
@@ -119,15 +115,14 @@ def _fig17(outdir, sm, rs, U: Units, seed, prefix) -> Figure:
         step = max(1, len(xs) // 2500)
         ax.plot(xs[::step] / lu[1], fs[::step] / fu[1], ".", ms=1.2, alpha=0.35,
                 color=_COLOURS.get(r.model, "0.3"), label=f"{r.model} run (every {step * s.dt_out:g} s)")
-        for m, c in curves.items():
+        for m, c in fsd.curves.items():
             ax.plot(x / lu[1], c / fu[1], color=_COLOURS[m], lw=1.8, ls="-" if m == "static" else "--",
                     label=f"{m} quasi-static curve")
-        k, b = np.polyfit(xs, fs, 1)
+        k, b = fsd.fits[r.model]
         xx = np.array([xs.min(), xs.max()])
         ax.plot(xx / lu[1], (k * xx + b) / fu[1], color="orange", lw=2,
                 label=f"fitted slope {U.fmt(-k, 'stiffness', 3)}")
-        x0 = float(xs.mean())
-        ks = {m: float(np.interp(x0 + 0.5, x, c) - np.interp(x0 - 0.5, x, c)) for m, c in curves.items()}
+        ks = fsd.local[r.model]
         ax.set_title(f"{r.model}: slope {k / ks['storm']:.2f} x storm, {k / ks['static']:.2f} x static",
                      fontsize=9)
         ax.grid(alpha=0.3)
@@ -280,15 +275,17 @@ def _break_figures(outdir, sm, runs, intact, removed, summary, U: Units, paper: 
     return out
 
 
-def storm_figures(outdir, sm, runs, summary: dict, *, units: Units | None = None,
-                  paper: bool = True, intact=None, removed=None) -> list[Figure]:
+def storm_figures(outdir, sm, runs, summary: dict, *, force_surge: ForceSurge,
+                  units: Units | None = None, paper: bool = True, intact=None, removed=None
+                  ) -> list[Figure]:
     """The storm figures: time histories of the first seed (Figs 13-16), force against surge
     (Fig 17), pooled statistics (Figs 18-19), every line's tension against MBL and, with a
     break and the ``intact`` runs, the intact-vs-broken figures (Figs 20-21) and every line's
     peak after the break. ``paper``: the case is the paper's (figure numbers in the titles,
     line 1 and the paper's zoom window; otherwise the governing line and a window around its
-    peak). ``summary``: :func:`symmoor.storm.summarise` of ``runs``. Returns :class:`Figure`
-    (path and caption)."""
+    peak). ``summary``: :func:`symmoor.storm.summarise` of ``runs``; ``force_surge``:
+    :func:`symmoor.linestats.force_surge` of the first seed's runs (Fig 17's data). Returns
+    :class:`Figure` (path and caption)."""
     U = units or UNIT_SYSTEMS["imperial"]
     s = sm.settings
     seed = s.seeds[0]
@@ -312,7 +309,7 @@ def storm_figures(outdir, sm, runs, summary: dict, *, units: Units | None = None
                                              f"{_window_text(win)}, seed {seed}"),
                           f"Line {gov} fairlead tension" + ("" if paper else " (the governing line)")
                           + f", {_window_text(win)}, seed {seed}, every rope model."))
-    out.append(_fig17(outdir, sm, rs, U, seed, pre("17")))
+    out.append(_fig17(outdir, sm, rs, force_surge, U, seed, pre("17")))
     out.append(_stats_bars(outdir, sm, summary, "surge", U, "length", "fig18_surge_stats.png",
                            f"{pre('18')}surge"))
     out.append(_stats_bars(outdir, sm, summary, tkey, U, "force", "fig19_tension1_stats.png",
