@@ -1183,7 +1183,7 @@ def solve_single(X, Z, L, w, EA, cb=0.0, ha=0.0, slope_deg=0.0) -> Solution | No
         if lying >= 0.0 and lying >= Dfeet * (1.0 - 1e-14):
             kvB = w / (2.0 * a2 * lB + 1.0)
             VA = -(w * lA) if ha > 0.0 else 0.0
-            pieces = [("anchor", 0.0, VA)]
+            pieces: list[Piece] = [("anchor", 0.0, VA)]
             if ha > 0.0:
                 pieces.append(("vert", 0, lA, VA))
             if lying > 0.0:
