@@ -7,7 +7,7 @@ plotted data. Run: ``python studies/material_figures.py [outdir]``.
 import sys
 from pathlib import Path
 
-from symmoor.plots.material import material_figures
+from symmoor.material_curves import material_figures
 
 
 def main(quick: bool = False, outdir=None):

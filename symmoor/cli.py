@@ -37,7 +37,7 @@ from .motions import mode_rows, write_modes_csv
 from .plots.design import fig11
 from .plots.hull import plot_hull_sections
 from .plots.linear import plot_damping_ratio, plot_response_spectra, plot_stiffness_vs_period
-from .plots.material import material_figures
+from .material_curves import material_figures
 from .results import check_output_folder, write_marker
 from .settings import CASE_NAMES, ROPE_MODELS, check_settings, parse_break, parse_seeds
 from .spar_linear import mooring_stiffness, pose_of, spar_modes, storm_periods
