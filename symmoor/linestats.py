@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from .caseio import embedded_case_path
+from .kinematics import DOFS
 from .mooring import restoring_curve
 from .tables import LineTables
 
@@ -24,7 +25,7 @@ __all__ = ["line_statistics", "governing_line", "motion_statistics", "peaks_afte
 #: analysis: intact system 1.67, damaged (one line broken) 1.25, transient after a break 1.05
 API_SAFETY_FACTORS = {"intact": 1.67, "damaged": 1.25, "transient": 1.05}
 
-_MOTIONS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+_MOTIONS = DOFS
 
 
 def _after(r, transient: float, key: str) -> np.ndarray:

@@ -15,6 +15,7 @@ from __future__ import annotations
 import csv
 from pathlib import Path
 
+from .kinematics import DOFS
 from .units import DEG, FT
 
 __all__ = ["MODE_COLUMNS", "mode_rows", "motion_lines", "write_modes_csv"]
@@ -55,7 +56,7 @@ def motion_lines(summary: dict) -> list[str]:
     periods = summary.get("natural_periods")
     if periods:
         lines += ["### Natural periods", ""]
-        dofs = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+        dofs = DOFS
         lines += [("Natural periods [s] (damping, % of critical) of the moored spar linearised at "
                   "its mean-load equilibrium, lines intact; one column per dominant DOF "
                   "(longest-period mode of that DOF)."), "",

@@ -237,7 +237,7 @@ class StormModel:
             return ""
         t = partial.t
         pose_at = lambda k: np.array([float(np.ravel(partial[f"hull.{d}"])[k])  # noqa: E731
-                                      for d in ("surge", "sway", "heave", "roll", "pitch", "yaw")])
+                                      for d in DOFS])
         lines = self.case.mooring.lines
         worst = None
         for i in range(1, len(lines) + 1):
@@ -298,7 +298,7 @@ def _check_table_range(r, n_lines: int, model: str, seed: int) -> None:
 
 
 def _series(r, n_lines: int) -> dict:
-    out = {d: r[f"hull.{d}"] for d in ("surge", "sway", "heave", "roll", "pitch", "yaw")}
+    out = {d: r[f"hull.{d}"] for d in DOFS}
     fx = 0.0
     for i in range(1, n_lines + 1):
         out[f"tension_{i}"] = r[f"line{i}.tension"]
@@ -313,7 +313,7 @@ def _series(r, n_lines: int) -> dict:
 
 
 def _failure(err: SolverError, model: str, seed: int) -> dict:
-    return {"model": model, "seed": int(seed), "t_reached": getattr(err, "t_reached", None),
+    return {"model": model, "seed": int(seed), "t_reached": err.t_reached,
             "message": str(err)}
 
 
@@ -559,7 +559,7 @@ def write_results(out, sm: StormModel, runs: Sequence[Run], *, figures: bool = T
                                  removed=removed,
                                  force_surge=force_surge(first, sm.parts.tables, sm.settings.transient))
             summary["figures"] = [f.name for f in figs]
-            summary["figure_captions"] = {f.name: getattr(f, "caption", "") for f in figs}
+            summary["figure_captions"] = {f.name: f.caption for f in figs}
         write_json(Path(tmp) / "summary.json", summary)
         write_report(Path(tmp) / "report.md", summary, sm, runs, units=U, paper_rows=rows)
     return summary

@@ -32,6 +32,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from .case import Case
 from .errors import CaseError
 from .model import build_parts, rope_parameters, spar_model
 from .sensitivity import Sensitivity, simulate_sensitivity
@@ -112,7 +113,7 @@ class TauSweep:
         return "\n".join(lines)
 
 
-def tau_sweep(case, taus: Sequence[float], *, parts=None, duration: float = 10800.0,
+def tau_sweep(case: Case, taus: Sequence[float], *, parts=None, duration: float = 10800.0,
               transient: float | None = None, seed: int = 1, wiechert: bool = True,
               wiechert_arms: Sequence[tuple[float, float]] | None = None,
               time_domain: bool = True, storm=None, rtol: float = 1e-6, atol: float = 1e-6,
@@ -164,7 +165,7 @@ def tau_sweep(case, taus: Sequence[float], *, parts=None, duration: float = 1080
             raise CaseError(f"wiechert_arms must be (r_k > 0, tau_k > 0) pairs, got {wiechert_arms!r}")
         case = replace(case, wiechert=arms)
     if transient is None:
-        tr = float(getattr(getattr(case, "run", None), "transient", 1200.0) or 1200.0)
+        tr = float(case.run.transient)
         transient = tr if tr < duration else duration / 3.0
     if not 0 <= transient < duration:
         raise CaseError(f"transient must lie in [0, duration) = [0, {duration:g}) s, got {transient}")

@@ -43,7 +43,7 @@ from scipy.spatial.transform import Rotation
 from ..catenary import solve_line
 from ..errors import CaseError, SolverError
 from ..io.moordyn import write_moordyn_text
-from ..kinematics import rotation_matrix
+from ..kinematics import DOFS, rotation_matrix
 from ..plots.dynamic_lines import tension_comparison
 from ..settings import ROPE_MODELS
 from ..storm import run_storm
@@ -376,7 +376,7 @@ def dynamic_lines(case, run=None, *, model: str = "sls", seed: int = 1, window: 
                         f"after a {lead_in:g}-s lead-in")
     t0 = float(t[np.searchsorted(t, t0 - 1e-9)])
     t1 = float(t[np.searchsorted(t, t1 + 1e-9) - 1])
-    pose = np.column_stack([ser[d] for d in ("surge", "sway", "heave", "roll", "pitch", "yaw")])
+    pose = np.column_stack([ser[d] for d in DOFS])
     spline = CubicSpline(t, pose, axis=0)
     lead = dt_coupling * round(min(lead_in, t0 - float(t[0])) / dt_coupling)
     tm0 = t0 - lead

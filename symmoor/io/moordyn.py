@@ -867,8 +867,8 @@ def require_plain(mooring, what: str) -> None:
     """A :class:`CaseError` naming the line when a line has features ``what`` does not map yet:
     point bodies (clump weights, buoys) or a sloped seabed."""
     for ln in mooring.lines:
-        extra = [k for k, v in (("[[mooring.line.point]] bodies", getattr(ln, "points", ())),
-                                ("seabed_slope", getattr(ln, "seabed_slope_deg", 0.0))) if v]
+        extra = [k for k, v in (("[[mooring.line.point]] bodies", ln.points),
+                                ("seabed_slope", ln.seabed_slope_deg)) if v]
         if extra:
             raise CaseError(f"line {ln.name!r}: {', '.join(extra)} cannot be written to {what} yet "
                             f"(docs/interop.md)")
