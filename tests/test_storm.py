@@ -4,6 +4,7 @@ Short runs of the embedded paper case (OMAE2010-20040), interpreted, so the suit
 """
 
 from dataclasses import replace
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -13,7 +14,9 @@ from symmoor.environment import mean_drift_force
 from symmoor.errors import CaseError
 from symmoor.hull import HullModel
 from symmoor.linear import equilibrium
+from symmoor.linestats import force_surge
 from symmoor.model import build_parts, rope_parameters, spar_model
+from symmoor.mooring import stiffness_matrix
 from symmoor.results import atomic_folder
 from symmoor.simulate import Switch, simulate
 from symmoor.spar_linear import storm_periods
@@ -199,3 +202,22 @@ def test_parallel_seeds_equal_sequential_runs(case, tmp_path):
     assert st["max"] == pytest.approx(max(per_seed_max))
     assert st["max_mean_over_seeds"] == pytest.approx(np.mean(per_seed_max))
     assert (tmp_path / "res" / "timeseries_seed3.csv").exists()
+
+
+def test_force_surge_fits_the_runs_and_reads_the_curves_slopes(parts):
+    # Fig 17's data (linestats.force_surge, computed for plots.storm): a synthetic run whose
+    # Fx is exactly k surge + b is fitted back to (k, b); the static curve's local slope at
+    # the run's mean surge is -K11 of the static stiffness by automatic differentiation
+    t = np.arange(0.0, 300.0, 0.5)
+    x = -40.0 + 8.0 * np.sin(2 * np.pi * t / 120.0)
+    k, b = -2.0e6, -1.0e6
+    run = SimpleNamespace(model="sls", t=t, series={"surge": x, "mooring_fx": k * x + b})
+    fs = force_surge([run], parts.tables, transient=50.0)
+    assert fs.fits["sls"] == pytest.approx((k, b), rel=1e-9)
+    keep = t >= 50.0
+    assert fs.surge[0] < x[keep].min() and fs.surge[-1] > x[keep].max()
+    x0 = float(x[keep].mean())
+    K = stiffness_matrix(parts.tables, [x0, 0, 0, 0, 0, 0], "static")
+    assert fs.local["sls"]["static"] == pytest.approx(-K[0, 0], rel=0.01)
+    # the storm curve is stiffer by about r0 = 30/13 (lumped law on the tension change only)
+    assert 1.5 < fs.local["sls"]["storm"] / fs.local["sls"]["static"] < 30 / 13
