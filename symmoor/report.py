@@ -86,7 +86,8 @@ def input_summary(case, U: Units, pull: float = 0.0) -> list[str]:
     rows = []
     for i, ln in enumerate(moor.lines, start=1):
         if ln.tau is not None:
-            arms = ", ".join(f"({r:.3g}, {t:g} s)" for r, t in case.wiechert_arms(ln))
+            arms = (", ".join(f"({r:.3g}, {t:g} s)" for r, t in case.wiechert_arms(ln)) if case.wiechert
+                    else "none (the case gives no [rope] wiechert_tau_s)")
             rows.append([str(i), f"{ln.r0:.4g}", f"{ln.tau:g} s", arms])
     if rows:
         out += ["Static tables use the static stiffness AE∞; storm stiffness E0A = r0 AE∞; "
