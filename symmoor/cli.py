@@ -40,7 +40,7 @@ from .plots.linear import plot_damping_ratio, plot_response_spectra, plot_stiffn
 from .material_curves import material_figures
 from .results import check_output_folder, write_marker
 from .settings import CASE_NAMES, ROPE_MODELS, check_settings, parse_break, parse_seeds
-from .spar_linear import mooring_stiffness, pose_of, spar_modes, storm_periods
+from .spar_linear import fig09_data, fig10_data, mooring_stiffness, pose_of, spar_modes, storm_periods
 from .spectral import frequency_response
 from .checkcase import case_warnings, interpreted_keys, rest_state, unit_rows
 from .display import case_units, units
@@ -368,8 +368,11 @@ def _linearize_command(args: argparse.Namespace) -> int:
         if m == "creep":
             written.append(_line_sls(case, parts, pose_of(op), out))
         if m in ("sls", "wiechert"):
-            written.append(plot_stiffness_vs_period(case, ms, out / f"fig09_{m}.png"))
-            written.append(plot_damping_ratio(case, ms, out / f"fig10_{m}.png"))
+            panels = [fig09_data(case, ms, np.linspace(top / 400, top, 400)) for top in (100.0, 2.0)]
+            written.append(plot_stiffness_vs_period(panels, m, case.mooring.lines[0].r0,
+                                                    out / f"fig09_{m}.png"))
+            written.append(plot_damping_ratio(fig10_data(case, ms, np.linspace(0.005, 2.0, 400)), m,
+                                              out / f"fig10_{m}.png"))
         if args.spectra:
             sr = frequency_response(case, m, parts, dae=dae)
             print(f"frequency-domain standard deviations ({m}, stochastic drag, "

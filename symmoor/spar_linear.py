@@ -42,7 +42,7 @@ from .hull import DOFS
 from .linear import (LinearModel, OperatingPoint, complex_stiffness, equilibrium, linearize,
                      modes, natural_period_from_stiffness)
 from .lineforce import LINE_MODELS
-from .material import complex_modulus
+from .material import SLS, complex_modulus
 from .model import (FORCE_NAMES, SparParts, build_parts, lumped_line_parameters,  # noqa: F401
                     mean_load_parameters, mooring_model, pose_of, rope_parameters,
                     spar_equilibrium, spar_model)
@@ -53,7 +53,7 @@ from .storm import time_domain_std  # noqa: F401
 __all__ = ["ROPE_MODELS", "mean_load_parameters", "spar_equilibrium", "SparModes", "spar_modes",
            "mooring_model", "MooringStiffness", "mooring_stiffness", "rope_shape",
            "SpectralResponse", "frequency_response", "time_domain_std", "FORCE_NAMES", "pose_of",
-           "storm_periods"]
+           "storm_periods", "fig09_data", "fig10_data"]
 
 # the frequency-domain response lives in symmoor.spectral (re-exported here)
 
@@ -322,6 +322,32 @@ def mooring_stiffness(case, rope_model: str = "sls", parts: SparParts | None = N
     Kg = Kg_all[0].real
     spread = float(np.max(np.abs(Kg_all - Kg[None])) / max(np.max(np.abs(K)), 1e-300))
     return MooringStiffness(rope_model, pose, periods, K, Kt, Kg, spread, dT, dTqs, lm)
+
+
+def _rope(case) -> tuple[SLS, float]:
+    line = case.mooring.lines[0]
+    if line.tau is None:
+        raise ModelError(f"line 1 ({line.name}) has no relaxation time: Figs 9 and 10 need the SLS")
+    return SLS(line.r0, 1.0, line.tau), line.tau
+
+
+def fig09_data(case, ms, ratios) -> dict[str, np.ndarray]:
+    """``T/tau``, system ``K'_11(T)/K'_11(0)`` and closed form ``K'(T)/E0A`` [-]."""
+    rope, tau = _rope(case)
+    T = np.asarray(ratios, float) * tau
+    K = ms.at(T)[:, 0, 0].real
+    K0 = ms.at(1e-6)[0, 0, 0].real
+    return {"T_over_tau": np.asarray(ratios, float), "system": K / K0,
+            "closed_form": rope.storage_stiffness(T) / rope.E0A}
+
+
+def fig10_data(case, ms, ratios) -> dict[str, np.ndarray]:
+    """``T_N/tau``, system ``K''_11/(2 K'_11)`` and closed-form Eq 15 damping ratio [-]."""
+    rope, tau = _rope(case)
+    T = np.asarray(ratios, float) * tau
+    K = ms.at(T)[:, 0, 0]
+    return {"T_over_tau": np.asarray(ratios, float), "system": K.imag / (2 * K.real),
+            "closed_form": rope.damping_ratio(T)}
 
 
 def storm_periods(sm) -> dict:

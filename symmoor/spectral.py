@@ -108,6 +108,12 @@ class SpectralResponse:
     iterations: int
     linear: LinearModel = field(repr=False)
 
+    def component_spectra(self, output: str) -> dict[str, np.ndarray]:
+        """Source -> the response spectrum of ``output`` to that source alone,
+        ``|H(omega)|^2 S_source(omega)`` [unit^2 s/rad]."""
+        k = self.outputs.index(output)
+        return {s: np.abs(H[:, k]) ** 2 * self.input_spectra[s] for s, H in self.transfer.items()}
+
     def rows(self) -> list[dict]:
         """One dict per output: ``output`` and the standard deviations per source."""
         return [{"output": o, **self.std[o]} for o in self.outputs]
