@@ -13,7 +13,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from symmoor.design import fit_all, select_tau
-from symmoor.plots.design import fig11, fig11_extended
+from symmoor.material_curves import fig11, fig11_extended
 from symmoor.ropedata import load_rope_tests
 
 

@@ -34,10 +34,9 @@ from .lineforce import LINE_MODELS
 from .linesls import fit_line_sls, write_line_sls_csv
 from .model import FORCE_NAMES, build_parts, spar_equilibrium, spar_model
 from .motions import mode_rows, write_modes_csv
-from .plots.design import fig11
 from .plots.hull import plot_hull_sections
 from .plots.linear import plot_damping_ratio, plot_response_spectra, plot_stiffness_vs_period
-from .material_curves import material_figures
+from .material_curves import fig11, material_figures
 from .results import check_output_folder, write_marker
 from .settings import CASE_NAMES, ROPE_MODELS, check_settings, parse_break, parse_seeds
 from .spar_linear import fig09_data, fig10_data, mooring_stiffness, pose_of, spar_modes, storm_periods

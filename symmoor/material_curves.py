@@ -1,11 +1,12 @@
-"""The curves of the paper's material figures (OMAE2010-20040 Figs 2-7, 9(a), 9(b), 10).
+"""The curves of the paper's material figures (OMAE2010-20040 Figs 2-7, 9(a), 9(b), 10, 11).
 
 Every figure uses ``E_inf = E0/2`` and ``tau = 1`` (so times and periods read as ``t/tau`` and
 ``T/tau``) with ``E0 = 1`` and ``sigma0 = 1`` (so stresses read as ``sigma/sigma0`` and strains
 as ``strain/(sigma0/E0)``), as the paper does (theory §§2.1-2.6 and 6). Figures 3-7 are
 IDAS runs of the SLS block (:meth:`symmoor.material.Wiechert.strain_history`,
 :meth:`~symmoor.material.Wiechert.tension_history`); the others are closed forms.
-Axis ranges are the paper's (theory §6). Figure 11 (Table 1 data) lives elsewhere.
+Axis ranges are the paper's (theory §6). :func:`fig11` and :func:`fig11_extended`: the SLS
+storage stiffness (Eq 12) against the rope test data of Table 1, and fitted models.
 
 :func:`material_figures` computes them, has :mod:`symmoor.plots.material` draw one PNG per
 figure and returns, per figure, the plotted arrays (:class:`~symmoor.plots.material.FigureData`),
@@ -14,14 +15,18 @@ so that tests can check the plotted values against closed forms computed indepen
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
 
 from .material import SLS
+from .plots.design import data_sets, draw_fig11, draw_fig11_extended
 from .plots.material import Curve, FigureData, draw_material_figures
+from .ropedata import RopeTests, load_rope_tests
 
-__all__ = ["material_figures", "PULSE_END", "PULSE_RUN"]
+__all__ = ["material_figures", "PULSE_END", "PULSE_RUN", "fig11", "fig11_data", "fig11_extended",
+           "fig11_extended_data"]
 
 PULSE_END = 150.0      # [tau] end of the rectangular stress pulse of Figs 5-7 (theory §2.3, [A])
 PULSE_RUN = 300.0      # [tau] length of the stepped-history run (Fig 5 axis)
@@ -140,3 +145,90 @@ def material_figures(outdir, *, quick: bool = False, dpi: int = 120) -> dict[str
 
     draw_material_figures(figs, dpi)
     return {f.name: f for f in figs}
+
+
+def fig11(outdir, taus: Sequence[float] = (60.0, 120.0, 240.0), *, E0A: float = 30.0,
+          AE_inf: float = 13.0, data: RopeTests | str | Path | None = None,
+          period_range: tuple[float, float] = (1.0, 1e4), n: int = 400) -> dict:
+    """The paper's Fig 11: SLS ``K'(T)/E0A`` for several tau with the rope test data.
+
+    Parameters
+    ----------
+    outdir
+        Folder for ``fig11_stiffness_vs_period.png`` (created if missing).
+    taus
+        Relaxation times of the curves [s] (paper: 60, 120, 240).
+    E0A, AE_inf
+        Storm and static stiffness [MBL] (paper: 30 and 13).
+    data
+        Rope tests (default: Table 1, all rows including the normalising points).
+    period_range
+        Abscissa limits [s] (paper: 1 to 10,000, log scale); ordinate 0.4 to 1.1.
+    n
+        Number of log-spaced curve points.
+
+    Returns
+    -------
+    dict
+        ``path``; ``period`` [s]; ``curves``: tau -> ``K'/E0A`` [-]; ``data``: set label ->
+        ``{"period", "ea_over_ea0"}``.
+    """
+    d = fig11_data(taus, E0A=E0A, AE_inf=AE_inf, data=data, period_range=period_range, n=n)
+    path = draw_fig11(outdir, d, E0A=E0A, AE_inf=AE_inf, period_range=period_range)
+    return {"path": path, **d}
+
+
+def fig11_data(taus: Sequence[float] = (60.0, 120.0, 240.0), *, E0A: float = 30.0,
+               AE_inf: float = 13.0, data: RopeTests | str | Path | None = None,
+               period_range: tuple[float, float] = (1.0, 1e4), n: int = 400) -> dict:
+    """The curves of :func:`fig11` (same arguments, no file): ``period``, ``curves``, ``data``."""
+    tests = data if isinstance(data, RopeTests) else load_rope_tests(data)
+    T = np.geomspace(*period_range, n)
+    curves = {float(t): np.asarray(SLS(E0A, AE_inf, t).storage_stiffness(T)) / E0A for t in taus}
+    return {"period": T, "curves": curves, "data": data_sets(tests)}
+
+
+def fig11_extended(outdir, fits: Mapping, *, data: RopeTests | str | Path | None = None,
+                   n: int = 400) -> dict:
+    """Extended Fig 11: least-squares SLS/Wiechert fits over the data's whole period range.
+
+    Each fitted model is drawn as ``K'(T)/K'(T0)`` with ``T0`` the shortest normalising
+    period of the data (3 s for Table 1), and its set-normalised predictions
+    ``K'(T)/K'(T_ref)`` at the test points (the quantity fitted) as small filled markers.
+
+    Parameters
+    ----------
+    outdir
+        Folder for ``fig11_extended_fits.png``.
+    fits
+        Label -> :class:`~symmoor.design.FitResult` (e.g. from :func:`symmoor.design.fit_all`).
+    data
+        Rope tests the fits used (default: Table 1).
+    n
+        Number of log-spaced curve points.
+
+    Returns
+    -------
+    dict
+        ``path``; ``period`` [s]; ``T0`` [s]; ``curves``: label -> ``K'(T)/K'(T0)`` [-];
+        ``predicted``: label -> (test periods [s], ``K'(T)/K'(T_ref)`` [-]); ``data``.
+    """
+    d = fig11_extended_data(fits, data=data, n=n)
+    path = draw_fig11_extended(outdir, d, fits)
+    return {"path": path, **d}
+
+
+def fig11_extended_data(fits: Mapping, *, data: RopeTests | str | Path | None = None,
+                        n: int = 400) -> dict:
+    """The curves of :func:`fig11_extended` (same arguments, no file): ``period``, ``T0``,
+    ``curves``, ``predicted``, ``data``."""
+    tests = data if isinstance(data, RopeTests) else load_rope_tests(data)
+    lo = float(min(tests.period.min(), tests.reference_period.min()))
+    hi = float(tests.period.max())
+    T = np.geomspace(lo / 3.0, hi * 3.0, n)
+    T0 = float(tests.reference_period.min())
+    curves, predicted = {}, {}
+    for label, f in fits.items():
+        curves[label] = np.asarray(f.model.storage_stiffness(T)) / float(f.model.storage_stiffness(T0))
+        predicted[label] = (np.asarray(f.period), np.asarray(f.predicted))
+    return {"period": T, "T0": T0, "curves": curves, "predicted": predicted, "data": data_sets(tests)}

@@ -1,4 +1,4 @@
-"""Tests of symmoor.ropedata, symmoor.design and symmoor.plots.design (issue 6).
+"""Tests of symmoor.ropedata, symmoor.design and the Fig 11 curves (symmoor.material_curves).
 
 Reference values come from closed forms derived here, independently of the code under test:
 
@@ -23,7 +23,7 @@ from symmoor import SLS, CaseError, Wiechert
 from symmoor.cli import add_tau_command
 from symmoor.design import (fit_all, fit_sls, fit_wiechert, select_tau,
                             storage_stiffness_sym)
-from symmoor.plots.design import fig11, fig11_extended
+from symmoor.material_curves import fig11, fig11_extended
 from symmoor.ropedata import REQUIRED_COLUMNS, load_rope_tests
 
 HEADER = ("reference,rope_or_basis,mean_load_pct_mbl,load_amplitude_pct_mbl,n_cycles,"

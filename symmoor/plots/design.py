@@ -1,26 +1,28 @@
-"""Fig 11 of OMAE2010-20040 (SLS stiffness against rope test data) and its extension with fits.
+"""Drawing of Fig 11 of OMAE2010-20040 (SLS stiffness against rope test data) and of its
+extension with fits.
 
-Each function writes one PNG and returns the plotted arrays, so tests can check the curves
-against the closed forms (Eq 12) without reading pixels.
+The curves come computed (:func:`symmoor.material_curves.fig11_data`,
+:func:`~symmoor.material_curves.fig11_extended_data`); each function here draws one PNG and
+returns its path.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
 
-from ..material import SLS
-from ..ropedata import RopeTests, load_rope_tests
+from ..ropedata import RopeTests
 from .canvas import subplots
 
-__all__ = ["fig11", "fig11_extended"]
+__all__ = ["draw_fig11", "draw_fig11_extended", "data_sets"]
 
 _MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
 
 
-def _data_sets(tests: RopeTests) -> dict[str, dict[str, np.ndarray]]:
+def data_sets(tests: RopeTests) -> dict[str, dict[str, np.ndarray]]:
+    """Set label -> ``{"period", "ea_over_ea0"}`` of the rope tests (the markers drawn)."""
     labels = np.array(tests.set_labels, dtype=object)
     return {s: {"period": np.asarray(tests.period[labels == s]),
                 "ea_over_ea0": np.asarray(tests.ea_over_ea0[labels == s])} for s in tests.sets()}
@@ -44,91 +46,33 @@ def _finish(fig, ax, outdir, name: str) -> Path:
     return path
 
 
-def fig11(outdir, taus: Sequence[float] = (60.0, 120.0, 240.0), *, E0A: float = 30.0,
-          AE_inf: float = 13.0, data: RopeTests | str | Path | None = None,
-          period_range: tuple[float, float] = (1.0, 1e4), n: int = 400) -> dict:
-    """The paper's Fig 11: SLS ``K'(T)/E0A`` for several tau with the rope test data.
-
-    Parameters
-    ----------
-    outdir
-        Folder for ``fig11_stiffness_vs_period.png`` (created if missing).
-    taus
-        Relaxation times of the curves [s] (paper: 60, 120, 240).
-    E0A, AE_inf
-        Storm and static stiffness [MBL] (paper: 30 and 13).
-    data
-        Rope tests (default: Table 1, all rows including the normalising points).
-    period_range
-        Abscissa limits [s] (paper: 1 to 10,000, log scale); ordinate 0.4 to 1.1.
-    n
-        Number of log-spaced curve points.
-
-    Returns
-    -------
-    dict
-        ``path``; ``period`` [s]; ``curves``: tau -> ``K'/E0A`` [-]; ``data``: set label ->
-        ``{"period", "ea_over_ea0"}``.
-    """
-    tests = data if isinstance(data, RopeTests) else load_rope_tests(data)
-    T = np.geomspace(*period_range, n)
-    curves = {float(t): np.asarray(SLS(E0A, AE_inf, t).storage_stiffness(T)) / E0A for t in taus}
-    sets = _data_sets(tests)
+def draw_fig11(outdir, d: dict, *, E0A: float, AE_inf: float,
+               period_range: tuple[float, float]) -> Path:
+    """Draw :func:`symmoor.material_curves.fig11_data` ``d`` to
+    ``outdir/fig11_stiffness_vs_period.png``."""
     fig, ax = subplots(figsize=(7.0, 4.6))
-    for t, y in curves.items():
-        ax.plot(T, y, lw=1.8, label=f"SLS, tau = {t:g} s")
-    _axes_data(ax, sets)
+    for t, y in d["curves"].items():
+        ax.plot(d["period"], y, lw=1.8, label=f"SLS, tau = {t:g} s")
+    _axes_data(ax, d["data"])
     ax.set(xscale="log", xlim=period_range, ylim=(0.4, 1.1), xlabel="loading period T [s]",
            ylabel="K'/E0A (SLS), EA/EA0 (tests) [-]",
            title=f"OMAE2010-20040 Fig 11: E0A = {E0A:g} MBL, AE_inf = {AE_inf:g} MBL")
-    path = _finish(fig, ax, outdir, "fig11_stiffness_vs_period.png")
-    return {"path": path, "period": T, "curves": curves, "data": sets}
+    return _finish(fig, ax, outdir, "fig11_stiffness_vs_period.png")
 
 
-def fig11_extended(outdir, fits: Mapping, *, data: RopeTests | str | Path | None = None,
-                   n: int = 400) -> dict:
-    """Extended Fig 11: least-squares SLS/Wiechert fits over the data's whole period range.
-
-    Each fitted model is drawn as ``K'(T)/K'(T0)`` with ``T0`` the shortest normalising
-    period of the data (3 s for Table 1), and its set-normalised predictions
-    ``K'(T)/K'(T_ref)`` at the test points (the quantity fitted) as small filled markers.
-
-    Parameters
-    ----------
-    outdir
-        Folder for ``fig11_extended_fits.png``.
-    fits
-        Label -> :class:`~symmoor.design.FitResult` (e.g. from :func:`symmoor.design.fit_all`).
-    data
-        Rope tests the fits used (default: Table 1).
-    n
-        Number of log-spaced curve points.
-
-    Returns
-    -------
-    dict
-        ``path``; ``period`` [s]; ``T0`` [s]; ``curves``: label -> ``K'(T)/K'(T0)`` [-];
-        ``predicted``: label -> (test periods [s], ``K'(T)/K'(T_ref)`` [-]); ``data``.
-    """
-    tests = data if isinstance(data, RopeTests) else load_rope_tests(data)
-    lo = float(min(tests.period.min(), tests.reference_period.min()))
-    hi = float(tests.period.max())
-    T = np.geomspace(lo / 3.0, hi * 3.0, n)
-    T0 = float(tests.reference_period.min())
-    curves, predicted = {}, {}
-    sets = _data_sets(tests)
+def draw_fig11_extended(outdir, d: dict, fits: Mapping) -> Path:
+    """Draw :func:`symmoor.material_curves.fig11_extended_data` ``d`` of ``fits`` (label ->
+    :class:`~symmoor.design.FitResult`, whose RMS misfits the legend states) to
+    ``outdir/fig11_extended_fits.png``."""
+    T, T0 = d["period"], d["T0"]
     fig, ax = subplots(figsize=(7.6, 4.8))
     for k, (label, f) in enumerate(fits.items()):
-        y = np.asarray(f.model.storage_stiffness(T)) / float(f.model.storage_stiffness(T0))
-        curves[label] = y
-        predicted[label] = (np.asarray(f.period), np.asarray(f.predicted))
-        line, = ax.plot(T, y, lw=1.6, ls=("-", "--", ":", "-.")[k % 4],
+        line, = ax.plot(T, d["curves"][label], lw=1.6, ls=("-", "--", ":", "-.")[k % 4],
                         label=f"{label} (RMS {f.rms:.4f})")
-        ax.plot(f.period, f.predicted, ".", color=line.get_color(), ms=5)
-    _axes_data(ax, sets)
+        x, y = d["predicted"][label]
+        ax.plot(x, y, ".", color=line.get_color(), ms=5)
+    _axes_data(ax, d["data"])
     ax.set(xscale="log", xlim=(T[0], T[-1]), ylim=(0.4, 1.1), xlabel="loading period T [s]",
            ylabel=f"K'(T)/K'({T0:g} s) (fits), EA/EA0 (tests) [-]",
            title="Least-squares SLS and Wiechert fits to OMAE2010-20040 Table 1")
-    path = _finish(fig, ax, outdir, "fig11_extended_fits.png")
-    return {"path": path, "period": T, "T0": T0, "curves": curves, "predicted": predicted,
-            "data": sets}
+    return _finish(fig, ax, outdir, "fig11_extended_fits.png")
