@@ -36,6 +36,7 @@ from .model import FORCE_NAMES, build_parts, spar_equilibrium, spar_model
 from .motions import mode_rows, write_modes_csv
 from .plots.hull import plot_hull_sections
 from .plots.linear import plot_damping_ratio, plot_response_spectra, plot_stiffness_vs_period
+from .hull import hull_balance
 from .material_curves import fig11, material_figures
 from .results import check_output_folder, write_marker
 from .settings import CASE_NAMES, ROPE_MODELS, check_settings, parse_break, parse_seeds
@@ -382,8 +383,8 @@ def _linearize_command(args: argparse.Namespace) -> int:
             written.append(plot_response_spectra(sr, out / f"spectra_{m}.png"))
     written.append(write_modes_csv(out / "modes.csv", mode_table))
     if case.hull.sections is not None:
-        written.append(plot_hull_sections(case.hull, out / "hull_sections.png",
-                                          mooring_vertical_pretension=parts.vertical_pretension(),
+        balance = hull_balance(case.hull, parts.vertical_pretension())
+        written.append(plot_hull_sections(case.hull, balance, out / "hull_sections.png",
                                           fairlead_depth=-case.mooring.lines[0].fairlead_body[2],
                                           title=case.title.split(",")[0]))
     print(f"written to {out}:")

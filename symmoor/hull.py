@@ -55,7 +55,7 @@ from .sections import (HeaveFace, HeavePlate, Hydrostatics, MassProperties, Sect
 from .units import FT, FT2, KIP
 
 __all__ = ["DOFS", "HULL_TYPES", "METOCEAN", "HullSpec", "HullModel", "MeanLoad", "hull_forcing",
-           "metocean_values", "rotation"]
+           "metocean_values", "rotation", "HullBalance", "hull_balance"]
 
 #: values of the case key ``hull.type``
 HULL_TYPES = ("cylinder", "sections")
@@ -417,6 +417,29 @@ def stack_from_table(t: Table, water_density: float = RHO_WATER) -> SectionStack
 
 #: ``Rz(yaw) Ry(pitch) Rx(roll)`` (body to global); one definition in :mod:`symmoor.kinematics`
 rotation = rotation_matrix
+
+
+@dataclass(frozen=True)
+class HullBalance:
+    """What a section-stack hull weighs and floats at under a mooring pull (SI): its mass
+    items (ballast filled to balance ``mooring_vertical_pretension`` [N]), hydrostatics,
+    metacentric height ``gm`` [m] and heave added mass [kg]."""
+
+    mooring_vertical_pretension: float
+    mass: MassProperties
+    hydrostatics: Hydrostatics
+    gm: float
+    heave_added_mass: float
+
+
+def hull_balance(spec: HullSpec, mooring_vertical_pretension: float = 0.0) -> HullBalance:
+    """:class:`HullBalance` of the section-stack hull ``spec`` (``spec.sections``)."""
+    st = spec.sections
+    if st is None:
+        raise ModelError("the hull balance needs a hull of type 'sections'")
+    return HullBalance(float(mooring_vertical_pretension), spec.mass_properties(mooring_vertical_pretension),
+                       st.hydrostatics(), spec.metacentric_height(mooring_vertical_pretension),
+                       st.heave_added_mass())
 
 
 @dataclass(frozen=True)

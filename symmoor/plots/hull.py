@@ -9,6 +9,7 @@ import numpy as np
 from matplotlib.patches import Rectangle
 
 from ..constants import G
+from ..hull import HullBalance
 from ..sections import Tank
 from ..units import FT, KIP
 from .canvas import subplots
@@ -16,20 +17,20 @@ from .canvas import subplots
 __all__ = ["plot_hull_sections"]
 
 
-def plot_hull_sections(spec, path: str | Path, *, mooring_vertical_pretension: float = 0.0,
+def plot_hull_sections(spec, balance: HullBalance, path: str | Path, *,
                        fairlead_depth: float | None = None, title: str | None = None) -> Path:
     """Elevation of a section-stack hull (``spec.sections``) to scale, in ft.
 
     Tanks are outlined, their fixed ballast shaded brown and the variable (sea-water) ballast
-    blue (for ``mooring_vertical_pretension`` [N]); truss legs and braces are drawn as lines,
-    heave plates as bars; the topsides box is its wind area. CG, CB and the fairlead depth
-    [m] are marked; the side panel lists the masses.
+    blue (``balance``: :func:`symmoor.hull.hull_balance` under the mooring pull); truss legs
+    and braces are drawn as lines, heave plates as bars; the topsides box is its wind area.
+    CG, CB and the fairlead depth [m] are marked; the side panel lists the masses.
     """
     st = spec.sections
     if st is None:
         raise ValueError("plot_hull_sections needs a hull of type 'sections'")
-    mp = spec.mass_properties(mooring_vertical_pretension)
-    hs = st.hydrostatics()
+    mp, hs = balance.mass, balance.hydrostatics
+    mooring_vertical_pretension = balance.mooring_vertical_pretension
     fig, (ax, ax2) = subplots(1, 2, figsize=(10, 8.5), gridspec_kw={"width_ratios": [3, 2]})
     for s in st.sections:
         zb, zt = (v / FT for v in st.span(s))
@@ -82,14 +83,14 @@ def plot_hull_sections(spec, path: str | Path, *, mooring_vertical_pretension: f
     ax2.axis("off")
     ax2.legend(*ax.get_legend_handles_labels(), fontsize=8, loc="lower left")
     rows = [f"{i.name}: {i.mass * G / KIP:,.0f} kips at {i.z / FT:.0f} ft" for i in mp.items]
-    gm = spec.metacentric_height(mooring_vertical_pretension)
+    gm = balance.gm
     rows += ["", f"displacement {spec.displacement / KIP:,.0f} kips",
              (f"weight {mp.mass * G / KIP:,.0f} kips (+ mooring pull "
              f"{mooring_vertical_pretension / KIP:,.0f} kips)"),
              f"draft {st.draft / FT:.0f} ft, hull length {st.hull_length / FT:.0f} ft",
              (f"KB {(st.draft + hs.z_B) / FT:.1f} ft, KG {(st.draft + mp.z_G) / FT:.1f} ft, "
              f"GM {gm / FT:.1f} ft"),
-             f"heave added mass {st.heave_added_mass() / 1e3:,.0f} t",
+             f"heave added mass {balance.heave_added_mass / 1e3:,.0f} t",
              f"wind: sum C_s A {spec.wind_area / FT**2:,.0f} ft^2 at {spec.wind_centroid / FT:.0f} ft"]
     ax2.text(0.0, 1.0, "\n".join(rows), va="top", fontsize=8, family="monospace",
              transform=ax2.transAxes)
