@@ -18,6 +18,8 @@ generic tools of :mod:`symmoor.linear` (docs/linear.md):
 * :func:`frequency_response`: transfer functions from waves, gusts and slow drift to surge
   and line tensions, response spectra and standard deviations, with the quadratic drag
   linearised stochastically; :func:`time_domain_std` gives the same statistics from IDAS.
+* :func:`fig09_data` / :func:`fig10_data`: the paper's Figs 9 and 10 from the full system
+  (surge ``K_11(T)``) beside the closed forms (Eqs 12, 15), drawn by :mod:`symmoor.plots.linear`.
 
 Harmonic convention ``x(t) = Re(X exp(+i omega t))``. SI units throughout.
 
