@@ -27,6 +27,7 @@ import numpy as np
 from .creep import creep_tables, line_stiffness, polyester_index, single_line_model
 from .errors import CaseError, SolverError
 from .linear import equilibrium, linearize
+from .material import complex_modulus, loss_stiffness_sym, storage_stiffness_sym
 from .tables import build_tables
 
 __all__ = ["LineSLS", "fit_line_sls", "lumped_line_sls", "write_line_sls_csv", "N_BAND_PERIODS"]
@@ -165,7 +166,7 @@ def fit_line_sls(case, line, band: Sequence[float] = (60.0, 1200.0), pose=None, 
     op = equilibrium(dae, u={"motion.dr": 0.0})
     k_qs = float(linearize(dae, op, inputs=["motion.dr"], outputs=["line.tension_qs"]).D[0, 0])
     r, tau = _fit(periods, k, k_qs, ln.r0, ln.tau)
-    kf = k_qs * (1.0 + (r - 1.0) * (1j * 2 * np.pi / periods * tau) / (1.0 + 1j * 2 * np.pi / periods * tau))
+    kf = k_qs * complex_modulus(2 * np.pi / periods, 1.0, [(r - 1.0, tau)])
     rms = float(np.sqrt(np.mean(np.abs(kf - k) ** 2 / np.abs(k) ** 2)))
     return LineSLS(i + 1, ln.name, r, tau, rms, (lo, hi), q, periods, k, k_qs, float(ln.r0),
                    float(ln.tau))
@@ -177,10 +178,9 @@ def _fit(periods, k, k_qs, r0, tau0) -> tuple[float, float]:
     rm1, tau = ca.exp(x[0]), ca.exp(x[1])
     f = 0.0
     for T, kc in zip(periods, k):
-        wt = 2 * np.pi / T * tau
-        # k_qs (1 + (r-1) i wt / (1 + i wt)): real 1 + (r-1) wt^2/(1+wt^2), imag (r-1) wt/(1+wt^2)
-        re = k_qs * (1 + rm1 * wt * wt / (1 + wt * wt))
-        im = k_qs * rm1 * wt / (1 + wt * wt)
+        # the line's SLS: k_qs (1 + (r-1) i wt / (1 + i wt)), Eqs 12-13 with AE_inf = k_qs
+        re = storage_stiffness_sym(T, k_qs, [k_qs * rm1], [tau])
+        im = loss_stiffness_sym(T, [k_qs * rm1], [tau])
         f = f + ((re - kc.real) ** 2 + (im - kc.imag) ** 2) / abs(kc) ** 2
     f = f / len(periods)
     solver = ca.nlpsol("line_sls", "ipopt", {"x": x, "f": f}, _IPOPT)

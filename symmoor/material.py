@@ -35,7 +35,7 @@ from scipy.optimize import brentq
 from .dae import Block, assemble, sym
 from .simulate import simulate
 
-__all__ = ["Wiechert", "SLS", "complex_modulus", "storage_stiffness_sym"]
+__all__ = ["Wiechert", "SLS", "complex_modulus", "storage_stiffness_sym", "loss_stiffness_sym"]
 
 TWO_PI_SQ = 4.0 * math.pi**2
 
@@ -110,6 +110,17 @@ def storage_stiffness_sym(period, AE_inf, EA, tau):
     tau = ca.vertcat(*tau) if isinstance(tau, (list, tuple)) else tau
     x = period / tau
     return AE_inf + ca.sum1(EA * TWO_PI_SQ / (TWO_PI_SQ + x * x))
+
+
+def loss_stiffness_sym(period, EA, tau):
+    """Loss stiffness ``K''(T) = sum_k EA_k 2 pi (T/tau_k) / (4 pi^2 + (T/tau_k)^2)`` of a
+    Wiechert rope as a CasADi expression (Eq 13 with the factor 2 pi, theory §2.4); arguments
+    as :func:`storage_stiffness_sym`. ``K' + i K''`` is :func:`complex_modulus` at
+    ``omega = 2 pi / T``."""
+    EA = ca.vertcat(*EA) if isinstance(EA, (list, tuple)) else EA
+    tau = ca.vertcat(*tau) if isinstance(tau, (list, tuple)) else tau
+    x = period / tau
+    return ca.sum1(EA * (2.0 * math.pi) * x / (TWO_PI_SQ + x * x))
 
 
 class Wiechert:

@@ -23,6 +23,7 @@ from tolerance import tol_units
 
 from symmoor import SLS, Wiechert
 from symmoor.dae import Block, assemble, sym, time
+from symmoor.material import complex_modulus, loss_stiffness_sym, storage_stiffness_sym
 from symmoor.simulate import simulate
 
 MBL = 17.466e6                       # [N] theory §7 item 1 (3,926 kips)
@@ -475,3 +476,18 @@ def test_sinusoidal_strain_gives_storage_and_loss_stiffness(key, x):
     unit = model.E0A * (ATOL + RTOL)                     # stiffness error of a tolerance-sized z error
     assert abs(Kp_fit - Kp[0]) / unit <= 5
     assert abs(Kpp_fit - Kpp[0]) / unit <= 5
+
+
+def test_symbolic_storage_and_loss_stiffness_are_the_complex_modulus():
+    # Eqs 12-13 in CasADi (material.storage_/loss_stiffness_sym) against the numpy complex
+    # modulus AE_inf + sum EA_k i w tau_k / (1 + i w tau_k), and both against the SLS closed
+    # form of Eq 13 written here: K'' = (E0A - AE_inf) 2 pi (T/tau) / (4 pi^2 + (T/tau)^2)
+    rng = np.random.default_rng(7)
+    EA, tau = rng.uniform(0.1, 2.0, 3), rng.uniform(5.0, 500.0, 3)
+    for T in rng.uniform(1.0, 3000.0, 8):
+        K = complex_modulus(2 * np.pi / T, 1.5, list(zip(EA, tau)))
+        assert float(storage_stiffness_sym(T, 1.5, list(EA), list(tau))) == pytest.approx(K.real, rel=1e-13)
+        assert float(loss_stiffness_sym(T, list(EA), list(tau))) == pytest.approx(K.imag, rel=1e-13)
+        x = T / tau[0]
+        assert float(loss_stiffness_sym(T, [EA[0]], [tau[0]])) == pytest.approx(
+            EA[0] * 2 * np.pi * x / (4 * np.pi ** 2 + x * x), rel=1e-13)
