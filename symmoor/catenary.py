@@ -725,9 +725,15 @@ def _check_scalar(L, w, EA, P, X, Z, cb, max_strain, anchor_height, seabed_slope
                anchor_height, seabed_slope_deg, np.asarray(P))
 
 
-def _solve_scalar(L, w, EA, P, span_x, span_z, cb, max_strain, anchor_height, seabed_slope_deg, n_points):
+def _solve_scalar(L, w, EA, P, span_x, span_z, cb, max_strain, anchor_height, seabed_slope_deg, n_points,
+                  checked=False):
     X, Z = float(span_x), float(span_z)
-    _check_scalar(L, w, EA, P, X, Z, cb, max_strain, anchor_height, seabed_slope_deg)
+    if not checked:
+        _check_scalar(L, w, EA, P, X, Z, cb, max_strain, anchor_height, seabed_slope_deg)
+    if len(L) == 1:
+        sol = _cs.solve_single(X, Z, L[0], w[0], EA[0], float(cb), float(anchor_height), float(seabed_slope_deg))
+        if sol is not None and sol.strain <= max_strain:
+            return _result((L, w, EA, None, cb, anchor_height, seabed_slope_deg), sol, X, Z, n_points)
     line = _cs.Line(L, w, EA, P, cb, anchor_height, seabed_slope_deg)
     try:
         sol = _cs.solve(line, X, Z, max_strain)
@@ -806,11 +812,9 @@ def solve_segment(span_x, span_z, length, EA, w, cb=0.0, *, anchor_height=0.0, s
     """
     X, Z, L, EA, w = float(span_x), float(span_z), float(length), float(EA), float(w)
     fin = math.isfinite
-    if 0.0 < L < math.inf and 0.0 < EA < math.inf and fin(w) and fin(X) and X >= 0.0 and fin(Z) \
-            and fin(cb) and cb >= 0 and fin(anchor_height) and anchor_height >= 0 and max_strain > 0 \
-            and fin(seabed_slope_deg) and abs(seabed_slope_deg) <= MAX_SLOPE_DEG:
-        # closed-form branches in plain floats; everything else (and every error) below
-        sol = _cs.solve_single(X, Z, L, w, EA, float(cb), float(anchor_height), float(seabed_slope_deg))
-        if sol is not None and sol.strain <= max_strain:
-            return _result(([L], [w], [EA], None, cb, anchor_height, seabed_slope_deg), sol, X, Z, n_points)
-    return _solve_scalar([L], [w], [EA], [], X, Z, cb, max_strain, anchor_height, seabed_slope_deg, n_points)
+    # _check_scalar inlined for one segment (a microsecond of the closed-form branches' few)
+    ok = 0.0 < L < math.inf and 0.0 < EA < math.inf and fin(w) and fin(X) and X >= 0.0 and fin(Z) \
+        and fin(cb) and cb >= 0 and fin(anchor_height) and anchor_height >= 0 and max_strain > 0 \
+        and fin(seabed_slope_deg) and abs(seabed_slope_deg) <= MAX_SLOPE_DEG \
+        and Z + anchor_height - (X * math.tan(math.radians(seabed_slope_deg)) if seabed_slope_deg else 0.0) >= 0
+    return _solve_scalar([L], [w], [EA], [], X, Z, cb, max_strain, anchor_height, seabed_slope_deg, n_points, ok)

@@ -15,7 +15,7 @@ import pytest
 
 from symmoor import catenary_scalar as cs
 from symmoor.catenary import CatenaryError, solve_segment
-from symmoor.catenary import _solve_scalar as general_public
+from symmoor.catenary import _result, solve_line
 
 
 def _close(a, b, scale, rtol):
@@ -134,7 +134,11 @@ def test_solve_segment_fast_result_equals_the_general_one():
     for X, Z, L, EA, w, cb, ha, sl in cases:
         assert cs.solve_single(X, Z, L, w, EA, cb, ha, sl) is not None
         a = solve_segment(X, Z, L, EA, w, cb, anchor_height=ha, seabed_slope_deg=sl, n_points=50)
-        b = general_public([L], [w], [EA], [], X, Z, cb, 0.25, ha, sl, 50)
+        line = cs.Line([L], [w], [EA], None, cb, ha, sl)
+        b = _result(line, cs.solve(line, X, Z, 0.25), X, Z, 50)           # the general solver
+        c = solve_line([{"length": L, "w": w, "EA": EA}], X, Z, cb, anchor_height=ha, seabed_slope_deg=sl,
+                       n_points=50)
+        assert c.branch == a.branch and c.H_fairlead == a.H_fairlead and c.V_fairlead == a.V_fairlead
         assert a.branch == b.branch and a.iterations == b.iterations == 0
         F = w * L
         for f in ("H_fairlead", "V_fairlead", "H_anchor", "V_anchor", "grounded_length", "tension"):
