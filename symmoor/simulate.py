@@ -30,7 +30,7 @@ from .interrupts import check as check_interrupt
 
 __all__ = ["SimResult", "simulate", "consistent_z", "Switch", "Chunk", "chunks", "restart_times",
            "windowed", "chunk_inputs", "chunk_integrator", "call_chunk", "input_matrix",
-           "evaluate_outputs"]
+           "evaluate_outputs", "output_rows", "output_slices"]
 
 _log = logging.getLogger(__name__)
 
@@ -61,6 +61,9 @@ class SimResult:
         Solver statistics summed over integrator calls (``nsteps``, ``nfevals``, ...).
     wall_s
         Wall time of the integration [s] (building excluded).
+    outputs
+        The outputs held in ``out``, in model order (``None``: every output of the model;
+        see :func:`simulate`'s ``outputs``).
     """
 
     t: np.ndarray
@@ -71,12 +74,18 @@ class SimResult:
     dae: Dae
     stats: dict = field(default_factory=dict)
     wall_s: float = 0.0
+    outputs: tuple[str, ...] | None = None
 
     def __getitem__(self, name: str) -> np.ndarray:
         """Time series of a state, algebraic variable or output by qualified name."""
         kind, sl = self.dae.find(name)
         if kind in ("p", "u"):
             raise KeyError(f"{name!r} is a {kind!r} entry; SimResult holds x, z and out")
+        if kind == "out" and self.outputs is not None:
+            if name not in self.outputs:
+                raise KeyError(f"output {name!r} was not evaluated in this run (outputs= "
+                               f"{', '.join(self.outputs)})")
+            sl = output_slices(self.dae, self.outputs)[name]
         arr = {"x": self.x, "z": self.z, "out": self.out}[kind][:, sl]
         return arr[:, 0] if arr.shape[1] == 1 else arr
 
@@ -361,9 +370,12 @@ class _OutputBlock:
     vector allocation and DM conversions, ~0.3-1 ms per call) is used.
     """
 
-    def __init__(self, dae: Dae, jit_opts: Mapping | None, size: int):
+    def __init__(self, dae: Dae, jit_opts: Mapping | None, size: int,
+                 rows: Sequence[int] | None = None):
         s = dae.symbols()
         _, _, out = dae.f.call([s["x"], s["z"], s["p"], s["u"], s["t"]], True, False)
+        if rows is not None:
+            out = out[list(rows)]
         g = ca.Function(f"{dae.name}_out", [s["x"], s["z"], s["p"], s["u"], s["t"]], [out])
         nx, nz, nu = dae.size("x"), dae.size("z"), dae.size("u")
         X, Z, U = (ca.MX.sym(n, m, size) for n, m in (("X", nx), ("Z", nz), ("U", nu)))
@@ -375,7 +387,7 @@ class _OutputBlock:
         self.args = [np.zeros((nx, size), order="F"), np.zeros((nz, size), order="F"),
                      np.zeros(dae.size("p")), np.zeros((nu, size), order="F"),
                      np.zeros((1, size), order="F")]
-        self.res = np.zeros((dae.size("out"), size), order="F")
+        self.res = np.zeros((out.numel(), size), order="F")
         self.buf, self.trigger = F.buffer()
         for i, a in enumerate(self.args):
             self.buf.set_arg(i, _memory(a))
@@ -395,40 +407,76 @@ class _OutputBlock:
             return self.res[:, :n].T.copy()
 
 
-def _output_block(dae: Dae, jit_opts: Mapping | None = None, size: int = _OUT_CHUNK) -> _OutputBlock:
-    """The cached :class:`_OutputBlock` of ``dae`` (one per size and JIT setting)."""
-    key = ("out", id(dae), size, repr(sorted((jit_opts or {}).items())))
+def output_rows(dae: Dae, outputs: Sequence[str] | None) -> list[int] | None:
+    """Rows of the model's ``out`` vector holding the named ``outputs`` (model order;
+    ``None``: all). An unknown name raises ``ValueError`` naming it."""
+    if outputs is None:
+        return None
+    want = set(outputs)
+    unknown = sorted(want - set(dae.names["out"]))
+    if unknown:
+        raise ValueError(f"outputs: {', '.join(map(repr, unknown))} is not an output of model "
+                         f"{dae.name!r}")
+    rows: list[int] = []
+    for n in dae.names["out"]:
+        if n in want:
+            sl = dae.index("out", n)
+            rows += range(sl.start, sl.stop)
+    return rows
+
+
+def output_slices(dae: Dae, outputs: Sequence[str]) -> dict[str, slice]:
+    """Where each of ``outputs`` (model order) sits in an ``out`` holding only them."""
+    out, start = {}, 0
+    for n in dae.names["out"]:
+        if n in outputs:
+            size = dae.sizes["out"][dae.names["out"].index(n)]
+            out[n] = slice(start, start + size)
+            start += size
+    return out
+
+
+def _output_block(dae: Dae, jit_opts: Mapping | None = None, size: int = _OUT_CHUNK,
+                  rows: Sequence[int] | None = None) -> _OutputBlock:
+    """The cached :class:`_OutputBlock` of ``dae`` (one per size, output rows and JIT setting)."""
+    key = ("out", id(dae), size, None if rows is None else tuple(rows),
+           repr(sorted((jit_opts or {}).items())))
     hit = _CACHE.get(key)
     if hit is not None and hit[0] is dae:
         return hit[1]
-    ob = _OutputBlock(dae, jit_opts, size)
+    ob = _OutputBlock(dae, jit_opts, size, rows)
     _CACHE[key] = (dae, ob)
     return ob
 
 
 def evaluate_outputs(dae: Dae, X: np.ndarray, Z: np.ndarray, p: np.ndarray, U: np.ndarray,
-                     t: np.ndarray, jit_opts: Mapping | None = None, size: int = _OUT_CHUNK) -> np.ndarray:
+                     t: np.ndarray, jit_opts: Mapping | None = None, size: int = _OUT_CHUNK,
+                     rows: Sequence[int] | None = None) -> np.ndarray:
     """Outputs ``(n, nout)`` at the rows of states ``X``, ``Z``, inputs ``U`` and times ``t``,
-    with one parameter vector ``p`` (passed once per block of ``size`` times, never replicated)."""
+    with one parameter vector ``p`` (passed once per block of ``size`` times, never replicated);
+    ``rows``: only these rows of the model's ``out`` (:func:`output_rows`), in that order."""
     n = len(t)
-    if n == 0 or dae.size("out") == 0:
-        return np.zeros((n, dae.size("out")))
-    ob = _output_block(dae, jit_opts, size)
+    n_out = dae.size("out") if rows is None else len(rows)
+    if n == 0 or n_out == 0:
+        return np.zeros((n, n_out))
+    ob = _output_block(dae, jit_opts, size, rows)
     p = np.asarray(p, float).ravel()
-    rows = [(np.asarray(A, float).reshape(n, w)) for A, w in
-            ((X, dae.size("x")), (Z, dae.size("z")), (U, dae.size("u")))]
+    Xa, Za, Ua = (np.asarray(A, float).reshape(n, w) for A, w in
+                  ((X, dae.size("x")), (Z, dae.size("z")), (U, dae.size("u"))))
     t = np.asarray(t, float).ravel()
     res = []
     for j in range(0, n, size):
         sl = slice(j, min(j + size, n))
-        res.append(ob(rows[0][sl], rows[1][sl], p, rows[2][sl], t[sl]))
+        res.append(ob(Xa[sl], Za[sl], p, Ua[sl], t[sl]))
     return np.vstack(res)
 
 
-def _refine_failed_chunk(err, F, dae, grid, pc, X, Z, out, U, j0, j1, u_mode, opts, t_end) -> int:
+def _refine_failed_chunk(err, F, dae, grid, pc, X, Z, out, U, j0, j1, u_mode, opts, t_end,
+                         rows=None) -> int:
     """After a failed chunk, integrate it again (interpreted) up to the last output before the
     time IDAS reached, filling ``X``, ``Z``, ``out``; returns the index of the last good row."""
-    out[j0] = evaluate_outputs(dae, X[j0:j0 + 1], Z[j0:j0 + 1], pc, U[j0:j0 + 1], grid[:1])[0]
+    out[j0] = evaluate_outputs(dae, X[j0:j0 + 1], Z[j0:j0 + 1], pc, U[j0:j0 + 1], grid[:1],
+                               rows=rows)[0]
     reached = getattr(err, "t_reached", None)
     if reached is None:
         return j0
@@ -448,7 +496,7 @@ def _refine_failed_chunk(err, F, dae, grid, pc, X, Z, out, U, j0, j1, u_mode, op
     if dae.size("z"):
         Z[j0 + 1:j0 + k + 1] = np.asarray(res["zf"]).T
     sl = slice(j0, j0 + k + 1)
-    out[sl] = evaluate_outputs(dae, X[sl], Z[sl], pc, U[sl], sub)
+    out[sl] = evaluate_outputs(dae, X[sl], Z[sl], pc, U[sl], sub, rows=rows)
     return j0 + k
 
 
@@ -457,7 +505,8 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
              switches: Sequence[Switch] = (), rtol: float = 1e-8, atol: float = 1e-8,
              z0=None, options: Mapping | None = None, chunk_steps: int = 400,
              progress: Callable[[float], None] | None = None,
-             windows: Callable[[float, float], Mapping[str, np.ndarray]] | None = None) -> SimResult:
+             windows: Callable[[float, float], Mapping[str, np.ndarray]] | None = None,
+             outputs: Sequence[str] | None = None) -> SimResult:
     """Integrate ``dae`` with IDAS from ``t[0]`` and return states and outputs at every ``t``.
 
     Parameters
@@ -493,6 +542,10 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
         ``(t0, t1) -> {parameter name: value}`` applied for each chunk ``[t0, t1]``: time
         windows of tabulated forcing (:meth:`symmoor.forcing.Forcing.windows`), so that the
         graph holds a short window instead of the whole run's tables.
+    outputs
+        Names of the model outputs to evaluate (``None``: all). The result's ``out`` then
+        holds only these (``SimResult.outputs``; asking it for another output raises
+        ``KeyError``): a caller that needs a few outputs skips the cost of the others.
 
     Raises
     ------
@@ -509,7 +562,7 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
         with contextlib.chdir(jit_dir):
             return simulate(dae, t, x0=x0, p=p, u=u, u_mode=u_mode, switches=switches, rtol=rtol,
                             atol=atol, z0=z0, options=options, chunk_steps=chunk_steps,
-                            progress=progress, windows=windows)
+                            progress=progress, windows=windows, outputs=outputs)
     t = np.asarray(t, dtype=float)
     if t.ndim != 1 or len(t) < 2 or np.any(np.diff(t) <= 0):
         raise ValueError("t must be an increasing 1-D grid of at least two output times [s]")
@@ -555,7 +608,9 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
     n_t = len(t)
     X = np.zeros((n_t, dae.size("x")))
     Z = np.zeros((n_t, nz))
-    out = np.zeros((n_t, dae.size("out")))
+    rows = output_rows(dae, outputs)
+    out = np.zeros((n_t, dae.size("out") if rows is None else len(rows)))
+    kept = None if outputs is None else tuple(n for n in dae.names["out"] if n in set(outputs))
     X[0] = xv
     Z[0] = consistent_z(dae, xv, with_window(pv, t[0], t[min(chunk_steps, n_t - 1)]), U[0], t[0], z0)
     stats: dict = {}
@@ -563,6 +618,7 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
     wall = 0.0
     jit_opts = {k: opts[k] for k in ("jit", "compiler", "jit_options", "jit_cleanup") if k in opts}
     integrators: dict = {}
+    numeric: list | None = None
     for c in chunks(t, bounds, chunk_steps):
         j0, j1, grid = c.j0, c.j1, c.grid
         pc = with_window(pv, grid[0], grid[-1])
@@ -584,14 +640,17 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
         except SolverError as err:
             # the trajectory up to the last good output, for the caller's diagnosis
             k = _refine_failed_chunk(err, F, dae, grid, pc, X, Z, out, U, j0, j1, u_mode,
-                                     opts, t[-1])
+                                     opts, t[-1], rows)
             err.partial = SimResult(t=t[:k + 1], x=X[:k + 1], z=Z[:k + 1], out=out[:k + 1],
-                                    p=pc, dae=dae, stats=stats, wall_s=wall)
+                                    p=pc, dae=dae, stats=stats, wall_s=wall, outputs=kept)
             raise
         wall += _time.perf_counter() - tic
-        for key, v in F.stats().items():
-            if isinstance(v, (int, float)) and not isinstance(v, bool):
-                stats[key] = stats.get(key, 0) + v
+        st = F.stats()
+        if numeric is None:          # the numeric statistics (the same keys at every chunk)
+            numeric = [k for k, v in st.items() if isinstance(v, (int, float)) and not isinstance(v, bool)]
+        for key in numeric:
+            if key in st:
+                stats[key] = stats.get(key, 0) + st[key]
         X[j0 + 1:j1 + 1] = np.asarray(res["xf"]).T
         if nz:
             Z[j0 + 1:j1 + 1] = np.asarray(res["zf"]).T
@@ -601,9 +660,10 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
         # outputs of this chunk with the parameters in force (a switch at t[j0] included)
         sl = slice(j0, j1 + 1)
         out[sl] = evaluate_outputs(dae, X[sl], Z[sl], pc, U[sl], t[sl], jit_opts,
-                                   size=min(chunk_steps + 1, _OUT_CHUNK))
+                                   size=min(chunk_steps + 1, _OUT_CHUNK), rows=rows)
         check_interrupt()           # a signal CasADi swallowed during the chunk (SIGTERM)
         if progress is not None:
             progress(float(grid[-1]))
 
-    return SimResult(t=t, x=X, z=Z, out=out, p=p_start, dae=dae, stats=stats, wall_s=wall)
+    return SimResult(t=t, x=X, z=Z, out=out, p=p_start, dae=dae, stats=stats, wall_s=wall,
+                     outputs=kept)

@@ -214,7 +214,15 @@ class StormModel:
         return Run(model, int(seed), r.t, _series(r, self.parts.n_lines), r.wall_s,
                    int(r.stats.get("nsteps", 0)), int(r.stats.get("nfevals", 0)))
 
+    def run_outputs(self, model: str) -> list[str]:
+        """The model outputs a :class:`Run` needs (line tension, force, table-range flags;
+        the hull series are states): :meth:`run` evaluates only these."""
+        names = self.dae_for(model).names["out"]
+        return [n for n in names if n.startswith("line") and
+                n.rsplit(".", 1)[-1] in ("tension", "force", "range_ok", "range_margin")]
+
     def _simulate(self, model: str, args: dict, tick):
+        args = {"outputs": self.run_outputs(model), **args}
         try:
             return simulate(self.dae_for(model), progress=tick, **args)
         except RuntimeError as err:

@@ -582,7 +582,7 @@ def _warm(job: Job) -> None:
     args["t"] = args["t"][:n + 1]
     args["switches"] = []
     try:
-        simulate(sm.dae, **args)
+        simulate(sm.dae, outputs=sm.run_outputs(job.model), **args)
     except RuntimeError:
         pass                        # a failing compiler shows again, and is handled, in the run
 

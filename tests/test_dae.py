@@ -408,3 +408,23 @@ def test_outputs_in_blocks_match_the_closed_form_at_random_states(jit):
     # fewer rows than a block, and one row
     np.testing.assert_allclose(evaluate_outputs(dae, X[:1], Z[:1], np.array(k), U[:1], t[:1],
                                                 opts, size=8), ref[:1], rtol=1e-14, atol=1e-14)
+
+
+def test_simulate_evaluates_only_the_outputs_asked_for():
+    dae = _output_block_model()
+    t = np.linspace(0.0, 2.0, 9)
+    u = {"o.u": np.linspace(-1.0, 1.0, 9)}
+    full = simulate(dae, t, u=u, rtol=RTOL, atol=ATOL, chunk_steps=3)
+    part = simulate(dae, t, u=u, rtol=RTOL, atol=ATOL, chunk_steps=3, outputs=["o.b"])
+    assert part.out.shape == (9, 2) and part.outputs == ("o.b",)
+    np.testing.assert_array_equal(part["o.b"], full["o.b"])
+    np.testing.assert_array_equal(part["o.x"], full["o.x"])          # states are all there
+    # o.b = (k1 x1^2, k2 t x0 - z) with the defaults k = (1, 2, 3) and z = u
+    x = full["o.x"]
+    np.testing.assert_allclose(part["o.b"], np.column_stack([2.0 * x[:, 1] ** 2,
+                                                             3.0 * t * x[:, 0] - u["o.u"]]),
+                               rtol=1e-12, atol=1e-12)
+    with pytest.raises(KeyError, match=r"output 'o\.a' was not evaluated"):
+        part["o.a"]
+    with pytest.raises(ValueError, match=r"outputs: 'o\.nope' is not an output of model"):
+        simulate(dae, t, outputs=["o.nope"])
