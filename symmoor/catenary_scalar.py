@@ -131,6 +131,9 @@ class Line:
         self.held = self.ca * self.cbe >= abs(self.sa)       # zero-tension line stays put
         self.W = sum(wi * Li for wi, Li in zip(self.w, self.L)) + sum(self.P)
         self.seen: set = set()          # reasons met while iterating (for the error message)
+        self.lift = any(v < 0.0 for v in self.w) or any(v < 0.0 for v in self.P)   # may lift arches
+        self.arches = 0
+        self.arch_clipped = False
 
     def reversed(self) -> Line:
         """The same line seen from the other end (anchor height 0, slope mirrored, no friction)."""
@@ -242,7 +245,7 @@ class Line:
                         T -= dT
         return D, gD, T, gT
 
-    def fwd(self, H, VB, pieces=None, flags=None):
+    def fwd(self, H, VB, pieces=None, flags=None, _plain=False):
         """``(X, Z, J, HA, VA, gHA, gVA)`` of the configuration with fairlead tensions (H, V_B).
 
         ``J`` = d(X, Z)/d(H, V_B) as ``[[XH, XV], [ZH, ZV]]``; ``gHA``, ``gVA`` the gradients of
@@ -253,6 +256,9 @@ class Line:
         Vt, VA = self._virtual(VB)
         if self.ha > 0.0:
             return self._fwd_hanging_anchor(H, VB, Vt, VA, pieces, flags)
+        if self.lift and not _plain:             # buoyant elements: arches between contacts
+            from symmoor.catenary_arch import fwd_lift
+            return fwd_lift(self, H, VB, Vt, VA, pieces, flags)
         kind, k = self._touchdown(H, Vt)
         n, w, L, P, t = self.n, self.w, self.L, self.P, self.t
         g1 = [0.0, 1.0]
@@ -561,12 +567,18 @@ def _slack(line: Line, X, hB):
             pA.append(("vert", j, l, -(Vb + wj * l)))
     lying = sB - sA
     Dfeet = X / line.ca
-    if lying < 0.0 or lying < Dfeet * (1.0 - 1e-14):
+    if line.lift:                   # buoyant elements between the feet stand up as tents
+        from symmoor.catenary_arch import slack_lying
+        mid = slack_lying(line, sA, sB, Dfeet) if lying >= 0.0 else None
+        if mid is None:
+            return None
+        lying = mid[0]
+    elif lying < 0.0 or lying < Dfeet * (1.0 - 1e-14):
         return None
     # the lying part: segments between the feet must press on the seabed and stay put
     pieces = [("anchor", 0.0, VA)] + pA
     s = 0.0
-    for j in range(line.n):
+    for j in range(0 if line.lift else line.n):
         a, b = max(s, sA), min(s + line.L[j], sB)
         if b > a:
             if line.w[j] < 0.0:
@@ -579,11 +591,14 @@ def _slack(line: Line, X, hB):
         raise NotCovered(f"a slack line on a seabed sloping {line.slope_deg:g} deg would slide "
                          f"(friction {line.cbe:g} < tan(slope); the anchor friction applies only at "
                          "anchor_height = 0)")
+    if line.lift:
+        pieces += mid[1]
     pieces += pB
     t = line.t
     K = [[0.0, 0.0], [-t * kvB, kvB]]
     dA = [[0.0, 0.0], [0.0, 0.0]]
-    out = Solution(0.0, VB, 0.0, VA, K, lying, "slack", pieces, 0, dA)
+    tent = line.lift and any(p[0] == "vert" for p in mid[1])
+    out = Solution(0.0, VB, 0.0, VA, K, lying, "slack, lifted tent" if tent else "slack", pieces, 0, dA)
     out.dB_ha, out.dA_ha = (0.0, kvB), (0.0, -kvA)
     return out
 
@@ -907,6 +922,8 @@ def _susp_solution(line: Line, X, Z, guess=None):
     if flags:
         raise NotCovered(_flag_text(line, sorted(flags)))
     kind = "suspended" if grounded == 0.0 else ("U-shape" if line.ha > 0.0 else "touchdown")
+    if line.arches:
+        kind = "touchdown, arch from the anchor" if line.arch_clipped else "touchdown, lifted arch"
     if kind == "touchdown" and any(p[0] == "pile" for p in pieces):
         kind = "touchdown, piled at the anchor"
     elif kind == "touchdown" and HA == 0.0 and VA == 0.0:
