@@ -135,20 +135,20 @@ def _arch(line, s_hi, T0, gT0, s_top, g_top, flags, want_pieces=False):
     if lo is None:
         return None
     s_lo, ds_lo, N0, dN0 = lo
-    ca, sa, t = line.ca, line.sa, line.t
-    g_hi = [0.0, 0.0, 1.0]
+    ca, t = line.ca, line.t
+    m = len(gT0)
+    g_hi = [0.0] * m + [1.0]
     bed_rng = _range(line, s_hi, g_hi, s_top, list(g_top) + [0.0])
     bp = [] if want_pieces else None
     D, gD, T1, gT1 = line._bed(T0, list(gT0) + [0.0], _bed_items(line, bed_rng), flags, bp)
     if T1 <= 0.0:
-        raise _cs.NotCovered("a buoy or buoyant segment would lift the part of the line that the "
-                             "seabed friction holds slack (H = 0 there; not covered)")
+        return {"rise": math.inf}        # inside the zero-tension part: s_hi lies higher
     Ha = T1 * ca
     gHa = [ca * g for g in gT1]
-    gs_lo = [0.0, 0.0, ds_lo]
+    gs_lo = [0.0] * m + [ds_lo]
     V0 = Ha * t - N0
     gV0 = [t * g for g in gHa]
-    gV0[2] -= dN0
+    gV0[m] -= dN0
     arch_rng = _range(line, s_lo, gs_lo, s_hi, g_hi)
     items = _susp_items(line, arch_rng, V0, gV0)
     ap = [] if want_pieces else None
@@ -174,36 +174,49 @@ def _solve_arch(line, core_top, T0, gT0, s_top, g_top, flags, want_pieces):
             s = 0.5 * (lo + hi)
             continue
         f = r["rise"]
+        if f == math.inf:
+            lo = s
+            s = 0.5 * (lo + hi)
+            continue
         if abs(f) <= 1e-13 * line.Lt:
             break
         if f > 0.0:
             lo = s
         else:
             hi = s
-        d = r["grise"][2]
+        d = r["grise"][-1]
         sn = s - f / d if d != 0.0 else -1.0
         if hi - lo <= 1e-15 * line.Lt:
             break
         s = sn if lo < sn < hi else 0.5 * (lo + hi)
     r = _arch(line, s, T0, gT0, s_top, g_top, flags, want_pieces)
-    if r is None:
+    if r is None or r["rise"] == math.inf:
         raise _cs.NotCovered("no arch over the buoyant element")        # pragma: no cover
-    c = r["grise"][2]
-    ds = [-r["grise"][0] / c, -r["grise"][1] / c]
+    m = len(gT0)
+    c = r["grise"][m]
+    ds = [-r["grise"][i] / c for i in range(m)]
 
     def red(g):
-        return [g[0] + g[2] * ds[0], g[1] + g[2] * ds[1]]
+        return [g[i] + g[m] * ds[i] for i in range(m)]
     for key in ("gs_lo", "gD", "gT", "gx", "gz", "gVA", "gHa"):
         r[key] = red(r[key])
     r["s_hi"] = s
     return r
 
 
+def branch_name(line, base):
+    """Branch of a solution with arches or tents (``line.arches``, ``line.tents`` set by the
+    last forward evaluation)."""
+    if line.arch_clipped:
+        return base + ", arch from the anchor"
+    return base + (", lifted arch" if line.arches else "") + (", lifted tent" if line.tents else "")
+
+
 def _touchdown_from_fairlead(line, H, Vt):
     """First crossing of V = H tan(a) seen from the fairlead: ``(kind, k)`` as in
     ``Line._touchdown`` or ``None`` when the fully suspended V stays above it."""
     Ht = H * line.t
-    w, L, P = line.w, line.L, line.P
+    w, L = line.w, line.L
     for i in range(line.n - 1, -1, -1):
         gt = Vt[i] - Ht
         if gt <= 0.0:
@@ -246,7 +259,7 @@ def fwd_lift(line, H, VB, Vt, VA, pieces, flags):
     """``Line.fwd`` for a line with a buoyant element and the anchor on the seabed."""
     pl, fl = [], set()
     out = line.fwd(H, VB, pl, fl, _plain=True)
-    line.arches = 0
+    line.arches = line.tents = 0
     if not fl and _clearance(line, pl) >= -1e-12 * line.Lt:
         if pieces is not None:
             pieces.extend(pl)
@@ -284,27 +297,48 @@ def _walk(line, H, VB, Vt, td, pieces, flags):
     for j in range(k + 1, n):
         susp.append((j, L[j], [0.0, 0.0], Vt[j], g1))
     x, gx, z, gz = line._susp(H, [1.0, 0.0], susp, None)
-    D = 0.0
-    gD = [0.0, 0.0]
-    blocks = []                   # pieces from the fairlead side, each block in anchor order
     want = pieces is not None
+    sp = []
     if want:
-        sp = []
         line._susp(H, [1.0, 0.0], susp, sp)
-        blocks.append(sp)
-    arches = 0
+    X, Z, J, HA, VA, gHA, gVA = _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags)
+    return X, Z, [J[0][:2], J[1][:2]], HA, VA, gHA, gVA
+
+
+def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
+    """March the seabed from arc ``s_top`` (tension ``T``) to the anchor, lifting an arch around
+    each buoyant element; ``x, z`` (gradients ``gx, gz``) the extent of what lies above ``s_top``,
+    ``sp`` its pieces. Gradients over the caller's unknowns."""
+    ca, sa = line.ca, line.sa
+    m = len(gT)
+    D = 0.0
+    gD = [0.0] * m
+    want = pieces is not None
+    blocks = [sp] if want else []   # pieces from the fairlead side, each block in anchor order
+    arches = tents = 0
+    r = None
     HA = VA = None
     while True:
         core = _first_buoyant(line, s_top)
         if core is None:
             bp = [] if want else None
-            rng = _range(line, 0.0, [0.0, 0.0], s_top, g_top)
+            rng = _range(line, 0.0, [0.0] * m, s_top, g_top)
             d, gd, TA, gTA = line._bed(T, gT, _bed_items(line, rng), flags, bp)
             D += d
             gD = [a + b for a, b in zip(gD, gd)]
             HA, VA, gHA, gVA = TA * ca, TA * sa, [ca * g for g in gTA], [sa * g for g in gTA]
             if want:
                 blocks.append(bp[::-1])
+            break
+        tail = _zero_tension_tail(line, T, gT, s_top, g_top, flags, want)
+        if tail is not None:
+            d, gd, bl, VA = tail          # VA > 0: a tent standing on the anchor lifts it
+            D += d
+            gD = [a + b for a, b in zip(gD, gd)]
+            HA = 0.0
+            gHA, gVA = [0.0] * m, [0.0] * m
+            blocks.extend(bl)
+            tents = sum(1 for b in bl if b and b[0][0] == "vert") if want else 1
             break
         r = _solve_arch(line, core, T, gT, s_top, g_top, flags, want)
         arches += 1
@@ -322,30 +356,107 @@ def _walk(line, H, VB, Vt, td, pieces, flags):
             break
         T, gT = r["T"], r["gT"]
         s_top, g_top = r["s_lo"], r["gs_lo"]
-    line.arches = arches
-    line.arch_clipped = HA is not None and arches > 0 and r["clipped"]
+    line.arches, line.tents = arches, tents
+    line.arch_clipped = arches > 0 and not tents and r["clipped"]
     if want:
         pieces.append(("anchor", HA, VA))
         for b in reversed(blocks):
             pieces.extend(b)
     X = x + D * ca
     Z = z + D * sa
-    J = [[gx[0] + ca * gD[0], gx[1] + ca * gD[1]], [gz[0] + sa * gD[0], gz[1] + sa * gD[1]]]
+    J = [[a + ca * b for a, b in zip(gx, gD)], [a + sa * b for a, b in zip(gz, gD)]]
     return X, Z, J, HA, VA, gHA, gVA
+
+
+def _zero_tension_tail(line, T, gT, s_top, g_top, flags, want):
+    """If the seabed friction takes the tension to zero before the next buoyant element can lift
+    an arch, the rest of the line lies with zero tension (held where it lies) and each buoyant
+    element in it stands up as a vertical tent: ``(D, gD, blocks)``; else ``None``."""
+    if not line.held or line.cbe == 0.0:
+        return None
+    m = len(gT)
+    z0 = [0.0] * m
+    core = _first_buoyant(line, s_top)
+    _, _, Tc, _ = line._bed(T, gT, _bed_items(line, _range(line, core, z0, s_top, g_top)), set())
+    if Tc > 0.0:                     # tension left where the buoyant element starts: an arch
+        return None
+    tents = slack_tents(line, 0.0, s_top)
+    if not tents:
+        return None
+    hi = tents[-1][1]
+    _, _, Th, _ = line._bed(T, gT, _bed_items(line, _range(line, hi, z0, s_top, g_top)), set())
+    if Th > 0.0:
+        return None
+    D, gD = 0.0, [0.0] * m
+    blocks = []
+    top, gtop = s_top, g_top
+    for a, b, tp, _ in reversed([(0.0, 0.0, [], 0.0)] + tents):
+        bp = [] if want else None
+        d, gd, T, gT = line._bed(T, gT, _bed_items(line, _range(line, b, z0, top, gtop)), flags, bp)
+        D += d
+        gD = [u + v for u, v in zip(gD, gd)]
+        if want:
+            blocks.append(bp[::-1])
+            blocks.append(tp)
+        top, gtop = a, z0
+    return D, gD, blocks, tents[0][3]
+
+
+def on_seabed_lift(line, X):
+    """Fairlead and anchor on the seabed, the line lying at the fairlead, buoyant elements
+    lifting arches between: 1-D solve for the tension ``T`` at the fairlead (along the seabed).
+    ``None`` when the top segment is buoyant (the line leaves the fairlead upward: Newton)."""
+    if line.w[-1] <= 0.0:
+        return None
+    ca, sa = line.ca, line.sa
+
+    def ext(T, pieces=None):
+        flags = set()
+        out = _bed_walk(line, T, [1.0], line.Lt, [0.0], 0.0, [0.0], 0.0, [0.0], [], pieces, flags)
+        if flags:
+            raise _cs.NotCovered(_cs._flag_text(line, sorted(flags)))
+        return out
+    scale = sum(abs(a * b) for a, b in zip(line.w, line.L)) + sum(abs(p) for p in line.P)
+    lo, hi = 0.0, scale
+    while ext(hi)[0] < X:
+        hi *= 2.0
+        if hi > 1e6 * scale + 1e3 * max(line.EA):
+            raise _cs.NotCovered("no tension stretches the line over the span")   # pragma: no cover
+    T = 0.5 * hi
+    for _ in range(200):
+        r = ext(T)
+        f = r[0] - X
+        if f > 0.0:
+            hi = T
+        else:
+            lo = T
+        if abs(f) <= 1e-13 * line.Lt or hi - lo <= 1e-15 * hi:
+            break
+        TN = T - f / r[2][0][0]
+        T = TN if lo < TN < hi else 0.5 * (lo + hi)
+    pieces = []
+    Xr, Zr, J, HA, VA, gHA, gVA = ext(T, pieces)
+    k = 1.0 / (J[0][0] / ca)              # dT / d(distance along the seabed)
+    K = [[k * ca * ca, k * ca * sa], [k * sa * ca, k * sa * sa]]
+    dA = [[gHA[0] * k * ca, gHA[0] * k * sa], [gVA[0] * k * ca, gVA[0] * k * sa]]
+    kind = branch_name(line, "seabed")
+    grounded = sum(p[2] for p in pieces if p[0] in ("bed", "pile"))
+    return _cs.Solution(T * ca, T * sa, HA, VA, K, grounded, kind, pieces, 0, dA)
 
 
 # --------------------------------------------------------------------------------------------
 # slack line (H = 0): a buoyant element in the lying part stands up as a vertical tent
 # --------------------------------------------------------------------------------------------
-def _vert_range(line, a, b):
-    """Height reached over the arc ``[a, b]`` hanging vertically with zero tension at ``a``,
-    the lowest height on the way and the ``("vert", j, l, V_bottom)`` pieces."""
+def _vert_range(line, a, b, V0=0.0):
+    """Height reached over the arc ``[a, b]`` hanging vertically with the tension ``V0`` at
+    ``a`` (0 at a foot on the seabed, the uplift at the anchor), the lowest height on the way and
+    the ``("vert", j, l, V_bottom)`` pieces."""
     rng = _range(line, a, [0.0], b, [0.0])
     sub = _cs.Line([p[1] for p in rng], [line.w[p[0]] for p in rng], [line.EA[p[0]] for p in rng],
                    [line.P[p[0] - 1] for p in rng[1:]])
-    Z, _, _, zmin = _cs._vertical_extent(sub, 0.0)
+    Z, _, _, zmin = _cs._vertical_extent(sub, V0)
     pieces = []
-    V = 0.0
+    V = V0
     for i, (j, l, _, conn) in enumerate(rng):
         if i and conn:
             V += line.P[j - 1]
@@ -371,18 +482,19 @@ def slack_tents(line, sA, sB):
         if lo_hi is not None and lo_hi[2] >= 0.0:
             zhi = _vert_range(line, lo_hi[0], hi)[0]
         if zhi is not None and zhi > 0.0:
-            raise _cs.NotCovered("a buoy or buoyant segment of a slack line would lift the line up to "
-                                 "the fairlead's vertical hang (not covered)")
+            raise _cs.NotCovered("a buoy or buoyant segment of a slack line (H = 0) would reach into the "
+                                 "fairlead's vertical hang and fold it (a vertical fold in the water "
+                                 "is not covered)")
         for _ in range(200):
             s = 0.5 * (lo + hi)
             r = _lift_off(line, s)
             if r is None:
                 hi = s
                 continue
-            if r[2] < 0.0:
+            if r[2] < 0.0 and sA > 0.0:
                 lo = s
                 continue
-            z = _vert_range(line, r[0], s)[0]
+            z = _vert_range(line, r[0], s, -r[2])[0]
             if z > 0.0:
                 lo = s
             else:
@@ -391,14 +503,17 @@ def slack_tents(line, sA, sB):
                 break
         s = 0.5 * (lo + hi)
         r = _lift_off(line, s)
-        s_lo = r[0] if r is not None and r[2] >= 0.0 else -1.0
-        if s_lo < sA:
-            raise _cs.NotCovered("a buoy or buoyant segment of a slack line would lift the line up to "
-                                 "the anchor (not covered)")
-        _, zmin, pcs = _vert_range(line, s_lo, s)
+        s_lo = r[0] if r is not None and (r[2] >= 0.0 or sA == 0.0) else -1.0
+        z, zmin, pcs = _vert_range(line, s_lo, s, -r[2]) if s_lo >= sA else (math.inf, 0.0, [])
+        if s_lo < sA or abs(z) > 1e-9 * line.Lt:
+            raise _cs.NotCovered("a buoy or buoyant segment of a slack line (H = 0) would lift the line "
+                                 "up to the anchor or its hang, with too little line below it to balance "
+                                 "its lift (a vertical tent from the anchor is not covered)")
         if zmin < -1e-9 * line.Lt:
             raise _cs.NotCovered("a buoyant tent of a slack line would fold below the seabed")
-        out.append((s_lo, s, pcs))
+        out.append((s_lo, s, pcs, -r[2]))      # -r[2] > 0: the tent stands on the anchor
+        if r[2] < 0.0:
+            break
         top = s_lo
     return out[::-1]
 
@@ -406,12 +521,16 @@ def slack_tents(line, sA, sB):
 def slack_lying(line, sA, sB, Dfeet):
     """Lying part of a slack line between the feet with its tents: ``(lying arc, pieces)``, or
     ``None`` when the lying arc is shorter than the distance between the feet (not slack)."""
-    tents = slack_tents(line, sA, sB)
-    lying = sB - sA - sum(b - a for a, b, _ in tents)
+    try:
+        tents = slack_tents(line, sA, sB)
+    except _cs.NotCovered as err:        # no slack equilibrium; H > 0 may have one
+        line.seen.add(str(err))
+        return None
+    lying = sB - sA - sum(b - a for a, b, _, _ in tents)
     if lying < 0.0 or lying < Dfeet * (1.0 - 1e-14):
         return None
     pieces = []
-    cuts = [(a, b, p) for a, b, p in tents] + [(sB, sB, [])]
+    cuts = [(a, b, p) for a, b, p, _ in tents] + [(sB, sB, [])]
     s = sA
     for a, b, tp in cuts:
         for j, l, _, _ in _range(line, s, [0.0], a, [0.0]):
@@ -420,4 +539,4 @@ def slack_lying(line, sA, sB, Dfeet):
             pieces.append(("heap", j, l, lying, Dfeet))
         pieces.extend(tp)
         s = b
-    return lying, pieces
+    return lying, pieces, tents[0][3] if tents else 0.0

@@ -132,7 +132,7 @@ class Line:
         self.W = sum(wi * Li for wi, Li in zip(self.w, self.L)) + sum(self.P)
         self.seen: set = set()          # reasons met while iterating (for the error message)
         self.lift = any(v < 0.0 for v in self.w) or any(v < 0.0 for v in self.P)   # may lift arches
-        self.arches = 0
+        self.arches = self.tents = 0      # lifted arches / tents of the last forward evaluation
         self.arch_clipped = False
 
     def reversed(self) -> Line:
@@ -573,6 +573,8 @@ def _slack(line: Line, X, hB):
         if mid is None:
             return None
         lying = mid[0]
+        if mid[2] > 0.0:            # a tent standing on the anchor lifts it
+            VA = mid[2]
     elif lying < 0.0 or lying < Dfeet * (1.0 - 1e-14):
         return None
     # the lying part: segments between the feet must press on the seabed and stay put
@@ -598,7 +600,8 @@ def _slack(line: Line, X, hB):
     K = [[0.0, 0.0], [-t * kvB, kvB]]
     dA = [[0.0, 0.0], [0.0, 0.0]]
     tent = line.lift and any(p[0] == "vert" for p in mid[1])
-    out = Solution(0.0, VB, 0.0, VA, K, lying, "slack, lifted tent" if tent else "slack", pieces, 0, dA)
+    name = "slack" if not tent else ("slack, tent from the anchor" if mid[2] > 0.0 else "slack, lifted tent")
+    out = Solution(0.0, VB, 0.0, VA, K, lying, name, pieces, 0, dA)
     out.dB_ha, out.dA_ha = (0.0, kvB), (0.0, -kvA)
     return out
 
@@ -922,8 +925,9 @@ def _susp_solution(line: Line, X, Z, guess=None):
     if flags:
         raise NotCovered(_flag_text(line, sorted(flags)))
     kind = "suspended" if grounded == 0.0 else ("U-shape" if line.ha > 0.0 else "touchdown")
-    if line.arches:
-        kind = "touchdown, arch from the anchor" if line.arch_clipped else "touchdown, lifted arch"
+    if line.arches or line.tents:
+        from symmoor.catenary_arch import branch_name
+        kind = branch_name(line, "touchdown")
     if kind == "touchdown" and any(p[0] == "pile" for p in pieces):
         kind = "touchdown, piled at the anchor"
     elif kind == "touchdown" and HA == 0.0 and VA == 0.0:
@@ -1006,7 +1010,16 @@ def solve(line: Line, X, Z, max_strain=0.25, guess=None) -> Solution:
         raise NotCovered(f"the fairlead is {-hB:.6g} m below the seabed")
     if line.ha > 0.0 and tolz < hB < line.ha:
         return _reverse(line, X, Z, hB, max_strain)
-    if hB <= tolz:
+    if hB <= tolz and line.lift and line.ha == 0.0:       # buoyant elements: arches, tents
+        from symmoor.catenary_arch import on_seabed_lift
+        sol = _slack(line, X, 0.0)
+        if sol is None:
+            sol = on_seabed_lift(line, X)
+        if sol is None:
+            sol, it = _susp_solution(line, X, Z, guess)
+            if sol is None:
+                raise NotCovered(_no_equilibrium(line, it))
+    elif hB <= tolz:
         if line.ha == 0.0:
             sol = _on_seabed(line, X)
         else:

@@ -293,9 +293,13 @@ def test_not_covered_is_refused_with_reason():
     # a U-shaped slack line on a frictionless slope would slide (not covered)
     with pytest.raises(CatenaryError, match="slide"):
         solve_segment(500.0, 0.0, 860.0, EA, W, anchor_height=30.0, seabed_slope_deg=3.0)
-    # a buoyant segment cannot lie on the seabed between both ends on it
-    with pytest.raises(CatenaryError, match="buoy"):
-        solve_segment(200.0, 0.0, 300.0, EA, -10.0)
+    # a buoyant segment between two points on the seabed does not lie on it: it floats up as an
+    # inverted catenary, each end carrying half the buoyancy; span = 2 (H/|w|) asinh(|w| L / (2H))
+    # + H L / EA (the classical catenary, Irvine eq 2.27, symmetric about its apex)
+    r = solve_segment(200.0, 0.0, 300.0, EA, -10.0)
+    assert r.branch == "suspended" and r.V_fairlead == pytest.approx(-1500.0, rel=1e-12)
+    H = r.H_fairlead
+    assert 2.0 * H / 10.0 * math.asinh(1500.0 / H) + H * 300.0 / EA == pytest.approx(200.0, rel=1e-12)
     # a point body at the line's end is not a connection
     with pytest.raises(CatenaryError, match="between two segments"):
         solve_line([dict(length=100.0, w=W, EA=EA), PointBody(1e4)], 50.0, 50.0)

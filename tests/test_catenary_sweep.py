@@ -285,3 +285,247 @@ def test_random_sweep_every_branch():
     for b in ("suspended", "touchdown", "touchdown, anchor slack", "U-shape", "slack", "vertical",
               "touchdown, piled at the anchor", "slack, piled at the fairlead", "seabed", "seabed-slack"):
         assert counts[(1, b)] + counts[(3, b)] >= 5, b
+
+
+# ------------------------------------------------------------------------------------------------
+# lines with a buoy or a buoyant segment, anchor on the seabed: arches between contact stretches
+# (lazy waves touching down twice, a buoy lifting the lying part), tents of slack lines
+# ------------------------------------------------------------------------------------------------
+def _lift_cases(rng, n):
+    out = []
+    for k in range(n):
+        Lt = rng.uniform(200.0, 2000.0)
+        wc = rng.uniform(300.0, 3000.0)
+        EAc = rng.uniform(5e8, 2e9)
+        if k % 3 != 1:                                    # lazy wave: chain / buoyant / chain
+            f1, fb = rng.uniform(0.2, 0.5), rng.uniform(0.05, 0.25)
+            if k % 3 == 2:                                # short anchor chain: arch from the anchor
+                f1 = rng.uniform(0.01, 0.06)
+            L = [f1 * Lt, fb * Lt, (1.0 - f1 - fb) * Lt]
+            w = [wc, -rng.uniform(0.2, 1.5) * wc, wc * rng.uniform(0.5, 1.5)]
+            EA = [EAc, rng.uniform(1e8, 5e8), EAc]
+            P = [0.0, 0.0]
+        else:                                             # chain / buoy / chain
+            f1 = rng.uniform(0.2, 0.7)
+            L = [f1 * Lt, (1.0 - f1) * Lt]
+            w = [wc, wc * rng.uniform(0.5, 1.5)]
+            EA = [EAc, EAc]
+            P = [-rng.uniform(0.02, 0.3) * wc * Lt]
+        slope = cb = 0.0
+        kind = rng.integers(0, 3)
+        if kind == 1:
+            cb = float(rng.choice([0.3, 1.0]))
+        elif kind == 2:                                   # sloped seabed that holds the line
+            slope, cb = rng.uniform(-5.0, 5.0), float(rng.choice([0.3, 1.0]))
+        # the fairlead's slack hang and the tent's leg stay within the top chain (a buoyant
+        # element reaching into the fairlead's vertical hang, H = 0, is refused: not sampled)
+        lift = -(P[0] if P[0] else w[1] * L[1])
+        room = max(L[-1] - lift / w[-1], 0.05 * L[-1])
+        hB = rng.uniform(0.05, 0.9) * room if rng.random() < 0.95 else 0.0
+        u = rng.uniform(0.3, 1.0) if rng.random() < 0.7 else rng.uniform(0.95, 1.0)
+        X = u * math.sqrt(max(Lt * Lt - hB * hB, 0.0))
+        Z = hB + X * math.tan(math.radians(slope))
+        out.append((L, w, EA, P, cb, 0.0, slope, X, Z))
+    return out
+
+
+def _lin_int(f, a, b):
+    return _gl(f, a, b) if b > a else 0.0
+
+
+class _Arc:
+    """The line by unstretched arc length from the anchor (test's own bookkeeping)."""
+
+    def __init__(self, L, w, EA, P):
+        self.L, self.w, self.EA, self.P = L, w, EA, P
+        self.S = [0.0]
+        for v in L:
+            self.S.append(self.S[-1] + v)
+
+    def pieces(self, a, b):
+        """(segment, lo, hi, point body at lo inside (a, b))"""
+        out = []
+        for j in range(len(self.L)):
+            lo, hi = max(a, self.S[j]), min(b, self.S[j + 1])
+            if hi > lo:
+                out.append((j, lo, hi, self.P[j - 1] if self.S[j] > a else 0.0))
+        return out
+
+    def net(self, a, b):
+        """Net weight of [a, b], a point body at a included."""
+        return sum(self.w[j] * (hi - lo) for j, lo, hi, p in self.pieces(a, b)) + \
+            sum(self.P[j - 1] for j in range(1, len(self.L)) if a <= self.S[j] < b)
+
+    def buoyant_top(self, s):
+        for j in range(len(self.L) - 1, -1, -1):
+            if self.S[j] >= s:
+                continue
+            if self.w[j] < 0.0:
+                return min(self.S[j + 1], s)
+            if j and self.P[j - 1] < 0.0:
+                return self.S[j]
+        return None
+
+    def lift_off(self, s_hi):
+        """Arc where the net weight of [s, s_hi] returns to zero below the buoyant element, or
+        (0, N) with N < 0 the net weight of [0, s_hi] (arch from the anchor); None: no arch."""
+        seen = False
+        for j, lo, hi, p in reversed(self.pieces(0.0, s_hi)):
+            Nt = self.net(hi, s_hi)
+            Nb = Nt + self.w[j] * (hi - lo)
+            seen = seen or Nb < 0.0
+            if seen and Nt < 0.0 <= Nb:
+                return hi + Nt / self.w[j], 0.0
+            seen = seen or Nb + p < 0.0
+        N = self.net(0.0, s_hi)
+        return (0.0, N) if seen and N < 0.0 else None
+
+    def suspended(self, H, V0, a, b, t):
+        """(x, z) extent of the suspended arc [a, b] with horizontal tension H, V0 at a
+        (H = 0: vertical, height only, signed by V)."""
+        x = z = 0.0
+        V = V0
+        for j, lo, hi, p in self.pieces(a, b):
+            if lo > a:
+                V += p
+            w, EA = self.w[j], self.EA[j]
+
+            def dx(s, V=V, w=w, EA=EA):
+                v = V + w * s
+                return H / math.hypot(H, v) + H / EA if H > 0.0 else 0.0
+
+            def dz(s, V=V, w=w, EA=EA):
+                v = V + w * s
+                return (v / math.hypot(H, v) if H > 0.0 else math.copysign(1.0, v)) + v / EA
+
+            s0 = -V / w if w != 0.0 else None
+            width = max(H, 1e-300) / abs(w) if w != 0.0 else None
+            x += _quad(dx, 0.0, hi - lo, s0, width)
+            z += _quad(dz, 0.0, hi - lo, s0, width)
+            V += w * (hi - lo)
+        return x, z
+
+    def bed(self, T, a, b, rate):
+        """Along-seabed extent of [a, b] with tension T at b falling by rate(j) per metre toward
+        a (zero tension: unstretched), and the tension at a."""
+        D = 0.0
+        for j, lo, hi, _ in reversed(self.pieces(a, b)):
+            r = rate(j)
+            l = hi - lo
+            u = min(l, T / r) if r > 0.0 else l          # stretched length
+            D += l + _lin_int(lambda s, T=T, r=r: max(T - r * s, 0.0), 0.0, u) / self.EA[j]
+            T = max(T - r * l, 0.0)
+        return D, T
+
+
+def _implied_lifted(case, r):
+    """Closure of an arch/tent configuration from the returned fairlead forces: the test shoots
+    for each arch's ends (net weight zero, chord along the seabed) by brentq on its own
+    quadrature; returns (dX, dZ, H_A, V_A, grounded)."""
+    from scipy.optimize import brentq
+    L, w, EA, P, cb, ha, slope, X, Z = case
+    a = math.radians(slope)
+    ca, sa, t = math.cos(a), math.sin(a), math.tan(a)
+    ln = _Arc(L, w, EA, P)
+    Lt = ln.S[-1]
+    H, V = r.H_fairlead, r.V_fairlead
+    rate = lambda j: w[j] * (sa + cb * ca)          # noqa: E731
+    if r.branch.startswith("seabed"):
+        cur, T, x, z = Lt, math.hypot(H, V), 0.0, 0.0
+    else:                                           # hang from the fairlead to the tangent point
+        cur, VV = Lt, V
+        for j in range(len(L) - 1, -1, -1):
+            g = VV - H * t
+            if w[j] > 0.0 and g <= w[j] * L[j]:
+                cur = ln.S[j + 1] - g / w[j]
+                break
+            VV -= w[j] * L[j] + (P[j - 1] if j else 0.0)
+        x, z = ln.suspended(H, H * t, cur, Lt, t)
+        T = H / ca
+    grounded = 0.0
+    D = 0.0
+    while True:
+        core = ln.buoyant_top(cur)
+        if core is None:
+            d, T = ln.bed(T, 0.0, cur, rate)
+            D += d
+            grounded += cur
+            return X - x - D * ca, Z - z - D * sa, T * ca, T * sa, grounded
+        d0, Tc = ln.bed(T, core, cur, rate)
+
+        def tent(s):                                # height of the tent's top end above its foot
+            lo = ln.lift_off(s)
+            if lo is None:
+                return -1.0
+            return ln.suspended(0.0, -lo[1], lo[0], s, t)[1]
+        if Tc <= 0.0:
+            s_hi = brentq(tent, core + 1e-9 * Lt, cur, xtol=1e-13 * Lt)
+            d, T1 = ln.bed(T, s_hi, cur, rate)
+        if Tc <= 0.0 and T1 <= 0.0:                 # a tent in the zero-tension part (H = 0)
+            s_lo, N0 = ln.lift_off(s_hi)
+            D += d
+            grounded += cur - s_hi
+            if N0 < 0.0:                            # standing on the anchor: lifts it by -N0
+                return X - x - D * ca, Z - z - D * sa, 0.0, -N0, grounded
+            cur, T = s_lo, 0.0
+            continue
+
+        def rise(s, T=T, cur=cur):
+            d, Th = ln.bed(T, s, cur, rate)
+            lo = ln.lift_off(s)
+            if Th <= 0.0:
+                return 1.0
+            if lo is None:
+                return -1.0
+            Ha = Th * ca
+            xa, za = ln.suspended(Ha, Ha * t - lo[1], lo[0], s, t)
+            return za - t * xa
+        s_hi = brentq(rise, core + 1e-9 * Lt, cur, xtol=1e-14 * Lt)
+        d, Th = ln.bed(T, s_hi, cur, rate)
+        s_lo, N0 = ln.lift_off(s_hi)
+        Ha = Th * ca
+        xa, za = ln.suspended(Ha, Ha * t - N0, s_lo, s_hi, t)
+        D += d
+        grounded += cur - s_hi
+        x += xa
+        z += za
+        if N0 < 0.0:                                # the arch reaches the anchor
+            return X - x - D * ca, Z - z - D * sa, Ha, Ha * t - N0, grounded
+        cur, T = s_lo, Th
+
+
+def test_random_sweep_lifted_lines():
+    rng = np.random.default_rng(20261215)
+    cases = _lift_cases(rng, 800)
+    counts = collections.Counter()
+    worst = worstA = worstG = 0.0
+    failures = []
+    for case in cases:
+        L, w, EA, P, cb, ha, slope, X, Z = case
+        try:
+            r = solve_line(_items(L, w, EA, P), X, Z, cb, seabed_slope_deg=slope, n_points=2)
+        except CatenaryError as err:
+            failures.append((case, str(err)))
+            continue
+        counts[r.branch] += 1
+        Lt = sum(L)
+        T = math.hypot(r.H_fairlead, r.V_fairlead) + sum(abs(a * b) for a, b in zip(w, L)) + 1.0
+        if "arch" in r.branch or (r.branch.endswith("tent") and not r.branch.startswith("slack")):
+            dX, dZ, HA, VA, g = _implied_lifted(case, r)
+            worstG = max(worstG, abs(g - r.grounded_length) / Lt)
+        else:
+            dX, dZ, HA, VA = _implied(case, r)
+        worst = max(worst, math.hypot(dX, dZ) / Lt)
+        worstA = max(worstA, math.hypot(HA - r.H_anchor, VA - r.V_anchor) / T)
+        assert np.all(np.isfinite(r.stiffness))
+    print("\nlifted lines, branch counts:")
+    for k, v in sorted(counts.items()):
+        print(f"  {k:36s} {v}")
+    print(f"largest closure error {worst:.2e} of the line length; anchor force {worstA:.2e} of T; "
+          f"grounded length {worstG:.2e}")
+    assert not failures, f"{len(failures)} failures, first: {failures[0]}"
+    assert worst < CLOSE and worstA < CLOSE and worstG < CLOSE
+    for b in ("touchdown, lifted arch", "touchdown, arch from the anchor", "slack, lifted tent",
+              "slack, tent from the anchor", "touchdown, lifted tent", "seabed, lifted arch",
+              "seabed, arch from the anchor"):
+        assert counts[b] >= 5, b
