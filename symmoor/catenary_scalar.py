@@ -134,6 +134,7 @@ class Line:
         self.lift = any(v < 0.0 for v in self.w) or any(v < 0.0 for v in self.P)   # may lift arches
         self.arches = self.tents = 0      # lifted arches / tents of the last forward evaluation
         self.arch_clipped = False
+        self.u_warm = None              # (kind, index, u / u_max) of the last U-shape inner solve
 
     def reversed(self) -> Line:
         """The same line seen from the other end (anchor height 0, slope mirrored, no friction)."""
@@ -347,7 +348,10 @@ class Line:
         umax = self._weight_below(H, Vt, kind, k)
         # bracketed Newton on u (weight of the anchor-side hanging piece): rho(u) = h_a
         lo, hi = 0.0, umax
-        u = 0.5 * umax
+        warm = self.u_warm             # start where the last evaluation (a nearby H, V_B) ended
+        u = warm[2] * umax if warm is not None and warm[0] == kind and warm[1] == k else 0.5 * umax
+        if not 0.0 < u < umax:
+            u = 0.5 * umax
         for _ in range(100):
             r = self._u_shape(H, VB, Vt, kind, k, u, None, flags)
             f = r[7] - self.ha
@@ -364,7 +368,11 @@ class Line:
             if hi - lo <= 1e-15 * umax:
                 break
             u = un
-        r = self._u_shape(H, VB, Vt, kind, k, u, pieces, flags)
+        else:
+            r = None
+        self.u_warm = (kind, k, u / umax)
+        if pieces is not None or r is None:
+            r = self._u_shape(H, VB, Vt, kind, k, u, pieces, flags)
         X, gX, Z, gZ, HA, gHA, VAh, rho, grho, gVA = r
         # implicit differentiation: du/d(H, V) = -rho_(H,V) / rho_u
         dudH, dudV = -grho[0] / grho[2], -grho[1] / grho[2]
@@ -837,6 +845,48 @@ def _guess(line: Line, X, Z):
     return max(H0, 1e-8 * (abs(W) + 1.0)), V0
 
 
+def _u_guess(line: Line, X, Z):
+    """U-shape guess for a raised anchor: the equivalent uniform line, inextensible, on a flat
+    seabed, each end hanging as a catenary that leaves the seabed tangentially (a piece rising
+    h has length ``l = sqrt(h^2 + 2 h c)`` and span ``c asinh(l / c)``, ``c = H / w``), the rest
+    lying straight: the ``c`` that closes the span (monotone; regula falsi in log c). ``(H, V_B)``,
+    or ``None`` when no such shape exists (slack, taut, or the ends' pieces use the whole line)."""
+    Lt = line.Lt
+    w = line.W / Lt
+    ha, hB = line.ha, Z + line.ha - X * line.t
+    if w <= 0.0 or X >= Lt or Lt - ha - hB - X >= 0.0:
+        return None
+
+    def f(e):
+        c = math.exp(e)
+        la, lb = math.sqrt(ha * ha + 2.0 * ha * c), math.sqrt(hB * hB + 2.0 * hB * c)
+        return c * (math.asinh(la / c) + math.asinh(lb / c)) + Lt - la - lb - X, la, lb
+
+    a, b = math.log(1e-9 * Lt), math.log(1e3 * Lt)
+    fa, fb = f(a)[0], f(b)[0]
+    if not fa < 0.0 < fb:
+        return None
+    side = 0
+    for _ in range(60):
+        e = b - fb * (b - a) / (fb - fa)
+        fe, la, lb = f(e)
+        if abs(fe) <= 1e-10 * Lt or b - a <= 1e-12:
+            break
+        if fe > 0.0:
+            b, fb = e, fe
+            if side == -1:
+                fa *= 0.5
+            side = -1
+        else:
+            a, fa = e, fe
+            if side == 1:
+                fb *= 0.5
+            side = 1
+    if la + lb >= Lt:
+        return None
+    return w * math.exp(e), w * lb
+
+
 def _eval(line, H, V, X, Z):
     try:
         x, z, J = line.fwd(H, V)[:3]
@@ -893,6 +943,10 @@ def _susp_solution(line: Line, X, Z, guess=None):
         starts.append(guess)
     H0, V0 = _guess(line, X, Z)
     starts += [(H0, V0), (10.0 * H0, V0), (0.1 * H0, V0)]
+    if line.ha > 0.0:
+        u = _u_guess(line, X, Z)
+        if u is not None:
+            starts.insert(len(starts) - 3, u)
     if X < 1e-2 * line.Lt:
         try:
             v = _vertical(line, Z)
@@ -1006,6 +1060,7 @@ def solve(line: Line, X, Z, max_strain=0.25, guess=None) -> Solution:
     :class:`NotCovered` with the reason when no solution of the model exists."""
     hB = Z + line.ha - X * line.t
     tolz = 1e-12 * (line.Lt + abs(X) + abs(Z))
+    line.u_warm = None                  # each solve on its own (a reused line gives the same answer)
     if hB < -tolz:
         raise NotCovered(f"the fairlead is {-hB:.6g} m below the seabed")
     if line.ha > 0.0 and tolz < hB < line.ha:
@@ -1169,3 +1224,91 @@ def _vert_dz(Vb, w, EA, u):
         return dz - u
     s0 = -Vb / w
     return dz + math.copysign(u - s0, Vu) + math.copysign(s0, Vb)
+
+
+# --------------------------------------------------------------------------------------------
+# single segment: closed-form branches without the general machinery (speed)
+# --------------------------------------------------------------------------------------------
+def solve_single(X, Z, L, w, EA, cb=0.0, ha=0.0, slope_deg=0.0) -> Solution | None:
+    """One segment ``(L, w, EA)`` in a closed-form branch: the same :class:`Solution` (strain
+    set) as ``solve(Line([L], [w], [EA], None, cb, ha, slope_deg), X, Z)``, or ``None`` when the
+    inputs are not plainly in one of those branches (lying on the seabed stretched or slack,
+    slack hang and slack U on a seabed that holds it, taut vertical line); :func:`solve` then
+    decides (Newton branches, refusals and their messages, the strain limit)."""
+    if slope_deg == 0.0:
+        ca, sa, t = 1.0, 0.0, 0.0
+    else:
+        a = math.radians(slope_deg)
+        ca, sa, t = math.cos(a), math.sin(a), math.tan(a)
+    cbe = cb if ha == 0.0 else 0.0
+    held = ca * cbe >= abs(sa)
+    hB = Z + ha - X * t
+    tolz = 1e-12 * (L + abs(X) + abs(Z))
+    if hB <= tolz:
+        if ha != 0.0 or hB < -tolz or w < 0.0 or not held:
+            return None
+        return _single_seabed(X / ca, L, w, EA, cbe, ca, sa, t)
+    if ha > 0.0 and hB < ha:
+        return None                               # solved from the fairlead end (_reverse)
+    # slack: vertical hang from the fairlead (and from a raised anchor), the rest lying
+    a2 = w / (2.0 * EA)
+    full = a2 * L * L + L                         # height a hang of the whole line reaches
+    if w > 0.0 and full >= hB and (ha == 0.0 or full >= ha):
+        if not held and (ha > 0.0 or X > 0.0):
+            return None                           # slides, or piles at the fairlead
+        lB = min(2.0 * hB / (1.0 + math.sqrt(1.0 + 4.0 * a2 * hB)), L)
+        lA = min(2.0 * ha / (1.0 + math.sqrt(1.0 + 4.0 * a2 * ha)), L) if ha > 0.0 else 0.0
+        lying = L - lB - lA
+        Dfeet = X / ca
+        if lying >= 0.0 and lying >= Dfeet * (1.0 - 1e-14):
+            kvB = w / (2.0 * a2 * lB + 1.0)
+            VA = -(w * lA) if ha > 0.0 else 0.0
+            pieces = [("anchor", 0.0, VA)]
+            if ha > 0.0:
+                pieces.append(("vert", 0, lA, VA))
+            if lying > 0.0:
+                pieces.append(("heap", 0, lying, lying, Dfeet))
+            pieces.append(("vert", 0, lB, 0.0))
+            out = Solution(0.0, w * lB, 0.0, VA, [[0.0, 0.0], [-t * kvB, kvB]], lying, "slack", pieces, 0,
+                           [[0.0, 0.0], [0.0, 0.0]])
+            kvA = w / (2.0 * a2 * lA + 1.0) if ha > 0.0 else 0.0
+            out.dB_ha, out.dA_ha = (0.0, kvB), (0.0, -kvA)
+            out.strain = max(w * lA / EA, w * lB / EA)
+            return out
+    if X > 0.0:
+        return None                               # Newton branches
+    # vertical line (X = 0, no slack hang): taut everywhere in closed form, else the general solve
+    c = L / EA
+    VA = (Z - (L + 0.5 * w * L * L / EA)) / c
+    Vt = VA + w * L
+    if not (VA > 0.0 and Vt > 0.0) or abs(0.5 * (VA + Vt) * L / EA + L - Z) > 1e-12 * (L + abs(Z)):
+        return None
+    S = abs(math.log(Vt / VA) / w) if w != 0.0 else L / VA
+    kx = 1.0 / (S + c)
+    out = Solution(0.0, Vt, 0.0, VA, [[kx, 0.0], [0.0, 1.0 / c]], 0.0, "vertical",
+                   [("anchor", 0.0, VA), ("vert", 0, L, VA)], 0, [[kx, 0.0], [0.0, 1.0 / c]])
+    out.strain = max(VA, Vt) / EA
+    return out
+
+
+def _single_seabed(D, L, w, EA, cbe, ca, sa, t):
+    """One segment lying on a seabed that holds it (``D`` the along-slope span): slack, or
+    stretched with the friction ``r = w (sin a + cb cos a)`` per metre taking up the tension
+    toward the anchor (reaching zero before it when the stretch is small)."""
+    if D <= L:
+        return Solution(0.0, 0.0, 0.0, 0.0, [[0.0, 0.0], [-t * w, w]], L, "seabed-slack",
+                        [("anchor", 0.0, 0.0), ("heap", 0, L, L, D)], 0, [[0.0, 0.0], [0.0, 0.0]])
+    r = w * (sa + cbe * ca)
+    E = D - L                                       # stretch
+    if r > 0.0 and E < 0.5 * r * L * L / EA:        # tension zero over part of the line
+        T = math.sqrt(2.0 * r * EA * E)
+        TA, k, kA = 0.0, r * EA / T, 0.0
+    else:                                           # D = L + (T L - r L^2 / 2) / EA
+        T = EA * E / L + 0.5 * r * L
+        TA = T - r * L
+        k = kA = EA / L
+    out = Solution(T * ca, T * sa, TA * ca, TA * sa, [[k * ca * ca, k * ca * sa], [k * sa * ca, k * sa * sa]],
+                   L, "seabed", [("anchor", TA * ca, TA * sa), ("bed", 0, L, T, r)], 0,
+                   [[kA * ca * ca, kA * ca * sa], [kA * sa * ca, kA * sa * sa]])
+    out.strain = T / EA
+    return out
