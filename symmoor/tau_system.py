@@ -32,6 +32,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from .case import Case
 from .errors import CaseError
 from .model import build_parts, rope_parameters, spar_model
 from .sensitivity import Sensitivity, simulate_sensitivity
@@ -112,7 +113,7 @@ class TauSweep:
         return "\n".join(lines)
 
 
-def tau_sweep(case, taus: Sequence[float], *, parts=None, duration: float = 10800.0,
+def tau_sweep(case: Case, taus: Sequence[float], *, parts=None, duration: float = 10800.0,
               transient: float | None = None, seed: int = 1, wiechert: bool = True,
               wiechert_arms: Sequence[tuple[float, float]] | None = None,
               time_domain: bool = True, storm=None, rtol: float = 1e-6, atol: float = 1e-6,
@@ -164,7 +165,7 @@ def tau_sweep(case, taus: Sequence[float], *, parts=None, duration: float = 1080
             raise CaseError(f"wiechert_arms must be (r_k > 0, tau_k > 0) pairs, got {wiechert_arms!r}")
         case = replace(case, wiechert=arms)
     if transient is None:
-        tr = float(getattr(getattr(case, "run", None), "transient", 1200.0) or 1200.0)
+        tr = float(case.run.transient)
         transient = tr if tr < duration else duration / 3.0
     if not 0 <= transient < duration:
         raise CaseError(f"transient must lie in [0, duration) = [0, {duration:g}) s, got {transient}")
@@ -213,7 +214,7 @@ def tau_sweep(case, taus: Sequence[float], *, parts=None, duration: float = 1080
     return TauSweep(tuple(rows), float(duration), float(transient), int(seed), settings)
 
 
-def max_tension_sensitivity(case=None, tau: float = 120.0, *, storm=None, duration: float = 300.0,
+def max_tension_sensitivity(case=None, tau: float | None = None, *, storm=None, duration: float = 300.0,
                             transient: float = 100.0, seed: int = 1, line: int = 1,
                             h: float | None = 1.0, rtol: float = 1e-8, atol: float = 1e-8) -> dict:
     """``d max T_line / d tau`` of an SLS storm run from IDAS forward sensitivities, and a
@@ -230,7 +231,7 @@ def max_tension_sensitivity(case=None, tau: float = 120.0, *, storm=None, durati
     case
         The case (with ``storm``, may be ``None``).
     tau
-        Relaxation time [s] about which to differentiate.
+        Relaxation time [s] about which to differentiate (default the polyester's of ``line``).
     storm
         A built :class:`symmoor.storm.StormModel` (its settings' duration, transient and
         tolerances are then used); else built from ``duration``, ``transient``, ``rtol``, ``atol``.
@@ -248,7 +249,8 @@ def max_tension_sensitivity(case=None, tau: float = 120.0, *, storm=None, durati
         ``wall_sensitivity_s``, ``wall_fd_s``, ``series`` (``t``, ``tension``, ``dtension``).
     """
 
-    tau = _positive_taus([tau])[0]
+    if tau is not None:
+        tau = _positive_taus([tau])[0]
     if storm is None:
         if case is None:
             raise CaseError("max_tension_sensitivity needs a case or a built StormModel")
@@ -259,6 +261,8 @@ def max_tension_sensitivity(case=None, tau: float = 120.0, *, storm=None, durati
     n = storm.parts.n_lines
     if not 1 <= line <= n:
         raise CaseError(f"line must be 1..{n}, got {line}")
+    if tau is None:
+        tau = _positive_taus([storm.case.mooring.lines[line - 1].tau])[0]
     name = f"line{line}.tension"
     args = storm.simulation_arguments("sls", seed, _tau_overrides(storm, tau))
     direction = {}
