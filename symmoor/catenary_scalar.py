@@ -579,13 +579,15 @@ def _slack(line: Line, X, hB):
             pA.append(("vert", j, l, -(Vb + wj * l)))
     lying = sB - sA
     Dfeet = X / line.ca
-    if line.lift:                   # buoyant elements between the feet stand up as tents
+    between: list = []              # the lying part with its tents (buoyant elements)
+    V_tent = 0.0                    # > 0: a tent standing on the anchor lifts it
+    if line.lift:
         mid = slack_lying(line, sA, sB, Dfeet) if lying >= 0.0 else None
         if mid is None:
             return None
-        lying = mid[0]
-        if mid[2] > 0.0:            # a tent standing on the anchor lifts it
-            VA = mid[2]
+        lying, between, V_tent = mid
+        if V_tent > 0.0:
+            VA = V_tent
     elif lying < 0.0 or lying < Dfeet * (1.0 - 1e-14):
         return None
     # the lying part: segments between the feet must press on the seabed and stay put
@@ -604,14 +606,13 @@ def _slack(line: Line, X, hB):
         raise NotCovered(f"a slack line on a seabed sloping {line.slope_deg:g} deg would slide "
                          f"(friction {line.cbe:g} < tan(slope); the anchor friction applies only at "
                          "anchor_height = 0)")
-    if line.lift:
-        pieces += mid[1]
+    pieces += between
     pieces += pB
     t = line.t
     K = [[0.0, 0.0], [-t * kvB, kvB]]
     dA = [[0.0, 0.0], [0.0, 0.0]]
-    tent = line.lift and any(p[0] == "vert" for p in mid[1])
-    name = "slack" if not tent else ("slack, tent from the anchor" if mid[2] > 0.0 else "slack, lifted tent")
+    tent = any(p[0] == "vert" for p in between)
+    name = "slack" if not tent else ("slack, tent from the anchor" if V_tent > 0.0 else "slack, lifted tent")
     out = Solution(0.0, VB, 0.0, VA, K, lying, name, pieces, 0, dA)
     out.dB_ha, out.dA_ha = (0.0, kvB), (0.0, -kvA)
     return out
