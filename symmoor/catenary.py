@@ -311,13 +311,13 @@ def _check(L, w, EA, X, Z, cb, max_strain, anchor_height=0.0, seabed_slope_deg=0
                                   ("w", w, np.isfinite(w), "finite")):
         bad = ~(test & np.isfinite(arr))
         if bad.any():
-            raise CatenaryError(f"segment {name} must be {what}, got {arr[bad].ravel()[0]!r}")
+            raise CatenaryError(f"segment {name} must be {what}, got {float(arr[bad].ravel()[0])!r}")
     if P is not None and not np.all(np.isfinite(P)):
-        raise CatenaryError(f"point body weight must be finite, got {np.asarray(P)[~np.isfinite(P)][0]!r}")
+        raise CatenaryError(f"point body weight must be finite, got {float(np.asarray(P)[~np.isfinite(P)][0])!r}")
     if not np.all(np.isfinite(X)) or np.any(X < 0):
-        raise CatenaryError(f"span_x must be finite and >= 0, got {X[~(np.isfinite(X) & (X >= 0))][0]!r}")
+        raise CatenaryError(f"span_x must be finite and >= 0, got {float(X[~(np.isfinite(X) & (X >= 0))][0])!r}")
     if not np.all(np.isfinite(Z)):
-        raise CatenaryError(f"span_z must be finite, got {Z[~np.isfinite(Z)][0]!r}")
+        raise CatenaryError(f"span_z must be finite, got {float(Z[~np.isfinite(Z)][0])!r}")
     if not (np.isfinite(cb) and cb >= 0):
         raise CatenaryError(f"seabed friction cb must be >= 0, got {cb!r}")
     if not (np.isfinite(anchor_height) and anchor_height >= 0):
@@ -331,7 +331,7 @@ def _check(L, w, EA, X, Z, cb, max_strain, anchor_height=0.0, seabed_slope_deg=0
     tol = 1e-12 * (L.sum(0) + np.abs(X) + np.abs(Z))
     if np.any(hB < -tol):
         i = np.flatnonzero(hB < -tol)[0]
-        where = (f"span_z = {Z.ravel()[i]!r} m: the fairlead is below the seabed ({-hB.ravel()[i]:.6g} m "
+        where = (f"span_z = {float(Z.ravel()[i])!r} m: the fairlead is below the seabed ({-hB.ravel()[i]:.6g} m "
                  f"under it")
         if anchor_height or seabed_slope_deg:
             where += f"; anchor_height {anchor_height:g} m, seabed_slope_deg {seabed_slope_deg:g}"

@@ -161,8 +161,12 @@ def test_fast_path_keeps_the_strain_limit_and_the_errors():
         solve_segment(303.1, 0.0, 300.0, 1e8, 100.0, max_strain=0.01)
     with pytest.raises(CatenaryError, match="span_z"):
         solve_segment(300.0, -1.0, 300.0, 1e8, 100.0)
-    with pytest.raises(CatenaryError, match="length"):
-        solve_segment(300.0, 0.0, -300.0, 1e8, 100.0)
+    with pytest.raises(CatenaryError, match=r"segment length must be positive, got -300\.0$"):
+        solve_segment(300.0, 0.0, -300.0, 1e8, 100.0)      # the value as written, not np.float64(...)
+    with pytest.raises(CatenaryError, match=r"span_x must be finite and >= 0, got -3\.0$"):
+        solve_segment(-3.0, 0.0, 300.0, 1e8, 100.0)
+    with pytest.raises(CatenaryError, match=r"^span_z = -1\.0 m: the fairlead is below the seabed"):
+        solve_segment(300.0, -1.0, 300.0, 1e8, 100.0)
     with pytest.raises(CatenaryError, match="anchor_height"):
         solve_segment(300.0, 0.0, 300.0, 1e8, 100.0, anchor_height=-1.0)
 
