@@ -34,13 +34,13 @@ from .lineforce import LINE_MODELS
 from .linesls import fit_line_sls, write_line_sls_csv
 from .model import FORCE_NAMES, build_parts, spar_equilibrium, spar_model
 from .motions import mode_rows, write_modes_csv
-from .plots.design import fig11
 from .plots.hull import plot_hull_sections
 from .plots.linear import plot_damping_ratio, plot_response_spectra, plot_stiffness_vs_period
-from .plots.material import material_figures
+from .hull import hull_balance
+from .material_curves import fig11, material_figures
 from .results import check_output_folder, write_marker
 from .settings import CASE_NAMES, ROPE_MODELS, check_settings, parse_break, parse_seeds
-from .spar_linear import mooring_stiffness, pose_of, spar_modes, storm_periods
+from .spar_linear import fig09_data, fig10_data, mooring_stiffness, pose_of, spar_modes, storm_periods
 from .spectral import frequency_response
 from .checkcase import case_warnings, interpreted_keys, rest_state, unit_rows
 from .display import case_units, units
@@ -120,6 +120,7 @@ def _run(args: argparse.Namespace) -> int:
     if args.duration is not None and args.transient is None:
         names["transient"] = "--transient (default: a third of --duration)"
     check_settings(s, len(case.mooring.lines), names)
+    case.check_models(s.models, names["models"])
     if short:
         _progress(f"note: the run is shorter than the default transient; statistics after "
                   f"{s.transient:g} s (set --transient to choose)")
@@ -253,13 +254,13 @@ def _convert(args: argparse.Namespace) -> int:
         return 0
     text = moordyn.case_toml(system, args.rest_from)
     if args.rest_from is not None:          # the whole case must load before it is written
-        with tempfile.TemporaryDirectory() as tmp:
-            probe = Path(tmp) / dst.name
+        with tempfile.TemporaryDirectory() as tmpdir:
+            probe = Path(tmpdir) / dst.name
             probe.write_text(text)
             load_case(probe)
-    tmp = dst.with_name(dst.name + ".part")
-    tmp.write_text(text)
-    tmp.replace(dst)
+    part = dst.with_name(dst.name + ".part")
+    part.write_text(text)
+    part.replace(dst)
     print(f"case file with the mooring of {src} ({len(system.mooring.lines)} lines) written to {dst}"
           + ("" if args.rest_from else "; add [hull] and [environment] before `symmoor run`"))
     for note in system.notes:
@@ -367,8 +368,11 @@ def _linearize_command(args: argparse.Namespace) -> int:
         if m == "creep":
             written.append(_line_sls(case, parts, pose_of(op), out))
         if m in ("sls", "wiechert"):
-            written.append(plot_stiffness_vs_period(case, ms, out / f"fig09_{m}.png"))
-            written.append(plot_damping_ratio(case, ms, out / f"fig10_{m}.png"))
+            panels = [fig09_data(case, ms, np.linspace(top / 400, top, 400)) for top in (100.0, 2.0)]
+            written.append(plot_stiffness_vs_period(panels, m, case.mooring.lines[0].r0,
+                                                    out / f"fig09_{m}.png"))
+            written.append(plot_damping_ratio(fig10_data(case, ms, np.linspace(0.005, 2.0, 400)), m,
+                                              out / f"fig10_{m}.png"))
         if args.spectra:
             sr = frequency_response(case, m, parts, dae=dae)
             print(f"frequency-domain standard deviations ({m}, stochastic drag, "
@@ -379,8 +383,8 @@ def _linearize_command(args: argparse.Namespace) -> int:
             written.append(plot_response_spectra(sr, out / f"spectra_{m}.png"))
     written.append(write_modes_csv(out / "modes.csv", mode_table))
     if case.hull.sections is not None:
-        written.append(plot_hull_sections(case.hull, out / "hull_sections.png",
-                                          mooring_vertical_pretension=parts.vertical_pretension(),
+        balance = hull_balance(case.hull, parts.vertical_pretension())
+        written.append(plot_hull_sections(case.hull, balance, out / "hull_sections.png",
                                           fairlead_depth=-case.mooring.lines[0].fairlead_body[2],
                                           title=case.title.split(",")[0]))
     print(f"written to {out}:")

@@ -18,6 +18,8 @@ generic tools of :mod:`symmoor.linear` (docs/linear.md):
 * :func:`frequency_response`: transfer functions from waves, gusts and slow drift to surge
   and line tensions, response spectra and standard deviations, with the quadratic drag
   linearised stochastically; :func:`time_domain_std` gives the same statistics from IDAS.
+* :func:`fig09_data` / :func:`fig10_data`: the paper's Figs 9 and 10 from the full system
+  (surge ``K_11(T)``) beside the closed forms (Eqs 12, 15), drawn by :mod:`symmoor.plots.linear`.
 
 Harmonic convention ``x(t) = Re(X exp(+i omega t))``. SI units throughout.
 
@@ -42,9 +44,9 @@ from .hull import DOFS
 from .linear import (LinearModel, OperatingPoint, complex_stiffness, equilibrium, linearize,
                      modes, natural_period_from_stiffness)
 from .lineforce import LINE_MODELS
-from .material import complex_modulus
+from .material import SLS, complex_modulus
 from .model import (FORCE_NAMES, SparParts, build_parts, lumped_line_parameters,  # noqa: F401
-                    mean_load_parameters, mean_offset, mooring_model, rope_parameters,
+                    mean_load_parameters, mooring_model, pose_of, rope_parameters,
                     spar_equilibrium, spar_model)
 from .motions import mode_rows
 from .spectral import SpectralResponse, frequency_response  # noqa: F401
@@ -53,7 +55,7 @@ from .storm import time_domain_std  # noqa: F401
 __all__ = ["ROPE_MODELS", "mean_load_parameters", "spar_equilibrium", "SparModes", "spar_modes",
            "mooring_model", "MooringStiffness", "mooring_stiffness", "rope_shape",
            "SpectralResponse", "frequency_response", "time_domain_std", "FORCE_NAMES", "pose_of",
-           "storm_periods"]
+           "storm_periods", "fig09_data", "fig10_data"]
 
 # the frequency-domain response lives in symmoor.spectral (re-exported here)
 
@@ -183,12 +185,6 @@ def spar_modes(case, rope_model: str = "sls", parts: SparParts | None = None, *,
         log.warning("no Eq 14 surge period for %s: %s", rope_model, err)
         T_N = float("nan")
     return SparModes(rope_model, op, lm, tuple(rows), T_N, m11)
-
-
-def pose_of(op: OperatingPoint) -> np.ndarray:
-    """The hull pose (6) [m, rad] of an operating point of a spar model; frozen DOFs are 0."""
-    names = op.dae.names["x"]
-    return np.array([op[f"hull.{d}"] if f"hull.{d}" in names else 0.0 for d in DOFS])
 
 
 # ---------------------------------------------------------------------------------------------
@@ -330,6 +326,32 @@ def mooring_stiffness(case, rope_model: str = "sls", parts: SparParts | None = N
     return MooringStiffness(rope_model, pose, periods, K, Kt, Kg, spread, dT, dTqs, lm)
 
 
+def _rope(case) -> tuple[SLS, float]:
+    line = case.mooring.lines[0]
+    if line.tau is None:
+        raise ModelError(f"line 1 ({line.name}) has no relaxation time: Figs 9 and 10 need the SLS")
+    return SLS(line.r0, 1.0, line.tau), line.tau
+
+
+def fig09_data(case, ms, ratios) -> dict[str, np.ndarray]:
+    """``T/tau``, system ``K'_11(T)/K'_11(0)`` and closed form ``K'(T)/E0A`` [-]."""
+    rope, tau = _rope(case)
+    T = np.asarray(ratios, float) * tau
+    K = ms.at(T)[:, 0, 0].real
+    K0 = ms.at(1e-6)[0, 0, 0].real
+    return {"T_over_tau": np.asarray(ratios, float), "system": K / K0,
+            "closed_form": rope.storage_stiffness(T) / rope.E0A}
+
+
+def fig10_data(case, ms, ratios) -> dict[str, np.ndarray]:
+    """``T_N/tau``, system ``K''_11/(2 K'_11)`` and closed-form Eq 15 damping ratio [-]."""
+    rope, tau = _rope(case)
+    T = np.asarray(ratios, float) * tau
+    K = ms.at(T)[:, 0, 0]
+    return {"T_over_tau": np.asarray(ratios, float), "system": K.imag / (2 * K.real),
+            "closed_form": rope.damping_ratio(T)}
+
+
 def storm_periods(sm) -> dict:
     """``{model: modes.csv rows or {"error": text}}`` for every rope model of the storm model
     ``sm`` (:class:`symmoor.storm.StormModel`).
@@ -339,7 +361,7 @@ def storm_periods(sm) -> dict:
     without the Eq 14 surge period); :func:`symmoor.motions.mode_rows` gives the rows."""
     out: dict = {}
     for m in sm.settings.models:
-        p = {} if m == "creep" else rope_parameters(sm.case, sm.parts, m)
+        p = sm.rope_parameters(m)
         try:
             md = spar_modes(sm.case, m, sm.parts, dae=sm.dae_for(m), p=p, surge_from_stiffness=False)
             out[m] = mode_rows(md)

@@ -28,10 +28,11 @@ from .display import units as unit_system
 from .errors import CaseError, RunFailures, SolverError, SymmoorError
 from .interrupts import check, jit_options
 from .kinematics import DOFS
-from .linestats import (governing_line, is_paper_case, line_statistics, motion_statistics,
+from .linear import OperatingPoint
+from .linestats import (force_surge, governing_line, is_paper_case, line_statistics, motion_statistics,
                         peaks_after_break)
-from .model import (CHUNK_SPAN, SparParts, build_parts, mean_offset, rope_parameters,
-                    spar_equilibrium, spar_model)
+from .model import (CHUNK_SPAN, SparParts, build_parts, dual_mean_tensions, mean_equilibrium, pose_of,
+                    rope_parameters, spar_equilibrium, spar_model)
 from .plots.storm import storm_figures
 from .report import write_report
 from .results import atomic_folder, statistics, write_csv, write_json
@@ -98,7 +99,7 @@ class StormModel:
     options: dict = field(default_factory=dict)
     build_s: float = 0.0
     creep_dae: Dae | None = None
-    _dual_x0: dict | None = field(default=None, repr=False)
+    _mean: dict = field(default_factory=dict, repr=False)
     failed: list = field(default_factory=list)
 
     def dae_for(self, model: str):
@@ -111,6 +112,7 @@ class StormModel:
 
 
         check_settings(settings, len(case.mooring.lines))
+        case.check_models(settings.models, "the models")
         tic = _t.perf_counter()
         parts = build_parts(case, settings.duration)
         dae = spar_model(case, "general", parts=parts)
@@ -129,7 +131,7 @@ class StormModel:
         t = np.arange(0.0, s.duration + 0.5 * s.dt_out, s.dt_out)
         t = t[t <= s.duration + 1e-9]
         dae = self.dae_for(model)
-        p = {} if model == "creep" else rope_parameters(self.case, self.parts, model)
+        p = self.rope_parameters(model)
         for name, val in (overrides or {}).items():
             if name not in dae.names["p"]:
                 raise CaseError(f"override {name!r} is not a parameter of model {dae.name!r}")
@@ -152,17 +154,36 @@ class StormModel:
             out["x0"] = self.dual_start()
         return out
 
-    def dual_start(self, hull=None) -> dict:
-        """Initial hull state of the dual model: at rest at the a-priori mean offset
-        (:func:`symmoor.model.mean_offset`) of ``hull`` (default the case's hull; a sweep
-        passes the hull of its job's environment)."""
-        if hull is not None:
-            q = mean_offset(self.parts, hull)
-            return {f"hull.{d}": float(q[DOFS.index(d)]) for d in DOFS
-                    if f"hull.{d}" in self.dae.names["x"]}
-        if self._dual_x0 is None:
-            self._dual_x0 = self.dual_start(self.parts.hull())
-        return dict(self._dual_x0)
+    def mean_equilibrium(self, p: dict | None = None, env=None) -> OperatingPoint:
+        """The a-priori mean position of the dual model (:func:`symmoor.model.mean_equilibrium`)
+        on this model's ``general`` graph, solved once per ``(p, env)``: ``p`` the hull's
+        metocean parameter values and ``env`` the environment of the mean drift of a sweep job
+        (default the case's)."""
+        key = repr((sorted((k, np.asarray(v).tolist()) for k, v in (p or {}).items()), env))
+        op = self._mean.get(key)
+        if op is None:
+            op = self._mean[key] = mean_equilibrium(self.parts, dae=self.dae, p=p, env=env)
+        return op
+
+    def dual_start(self, p: dict | None = None, env=None) -> dict:
+        """Initial hull state of the dual model: at rest at the a-priori mean position
+        (:meth:`mean_equilibrium` of ``p`` and ``env``)."""
+        q = pose_of(self.mean_equilibrium(p, env))
+        return {f"hull.{d}": float(q[DOFS.index(d)]) for d in DOFS if f"hull.{d}" in self.dae.names["x"]}
+
+    def rope_parameters(self, model: str) -> dict[str, np.ndarray]:
+        """Parameter values that make :meth:`dae_for` ``(model)`` run ``model`` in the case's
+        environment: :func:`symmoor.model.rope_parameters` (:meth:`dual_parameters` for the
+        dual model); none for the creep graph."""
+        if model == "creep":
+            return {}
+        return self.dual_parameters() if model == "dual" else rope_parameters(self.case, self.parts, model)
+
+    def dual_parameters(self, p: dict | None = None, env=None) -> dict[str, np.ndarray]:
+        """:func:`symmoor.model.rope_parameters` of the dual model, its mean tensions at
+        :meth:`mean_equilibrium` of ``p`` and ``env``."""
+        T_bar = dual_mean_tensions(self.parts, self.mean_equilibrium(p, env))
+        return rope_parameters(self.case, self.parts, "dual", T_bar)
 
     def run(self, model: str, seed: int, progress: ProgressFn | None = None,
             overrides: dict | None = None, windows=None, x0: dict | None = None) -> Run:
@@ -216,7 +237,7 @@ class StormModel:
             return ""
         t = partial.t
         pose_at = lambda k: np.array([float(np.ravel(partial[f"hull.{d}"])[k])  # noqa: E731
-                                      for d in ("surge", "sway", "heave", "roll", "pitch", "yaw")])
+                                      for d in DOFS])
         lines = self.case.mooring.lines
         worst = None
         for i in range(1, len(lines) + 1):
@@ -250,7 +271,7 @@ class StormModel:
     def explain(self, err: SolverError, model: str, seed: int) -> SolverError:
         """``err`` restated with the rope model, the seed and :meth:`failure_cause`; the new
         error carries ``model``, ``seed``, ``t_reached`` [s] and ``cause``."""
-        partial = getattr(err, "partial", None)
+        partial = err.partial
         cause = self.failure_cause(partial)
         last = f"last good output t = {partial.t[-1]:g} s" if partial is not None and len(partial.t) \
             else "no output"
@@ -259,7 +280,7 @@ class StormModel:
                   f"no table exit or large angle at the {last}"))
         e = SolverError(msg)
         e.model, e.seed, e.cause = model, int(seed), cause
-        e.t_reached = getattr(err, "t_reached", None)
+        e.t_reached = err.t_reached
         return e
 
 
@@ -277,7 +298,7 @@ def _check_table_range(r, n_lines: int, model: str, seed: int) -> None:
 
 
 def _series(r, n_lines: int) -> dict:
-    out = {d: r[f"hull.{d}"] for d in ("surge", "sway", "heave", "roll", "pitch", "yaw")}
+    out = {d: r[f"hull.{d}"] for d in DOFS}
     fx = 0.0
     for i in range(1, n_lines + 1):
         out[f"tension_{i}"] = r[f"line{i}.tension"]
@@ -292,7 +313,7 @@ def _series(r, n_lines: int) -> dict:
 
 
 def _failure(err: SolverError, model: str, seed: int) -> dict:
-    return {"model": model, "seed": int(seed), "t_reached": getattr(err, "t_reached", None),
+    return {"model": model, "seed": int(seed), "t_reached": err.t_reached,
             "message": str(err)}
 
 
@@ -533,10 +554,12 @@ def write_results(out, sm: StormModel, runs: Sequence[Run], *, figures: bool = T
                 cols.update({f"{r.model}.{q}": v for q, v in r.series.items()})
             write_csv(Path(tmp) / ("timeseries.csv" if k == 0 else f"timeseries_seed{seed}.csv"), cols)
         if figures:
+            first = [r for r in runs if r.seed == seeds[0]]
             figs = storm_figures(tmp, sm, runs, summary, units=U, paper=paper, intact=intact,
-                                 removed=removed)
+                                 removed=removed,
+                                 force_surge=force_surge(first, sm.parts.tables, sm.settings.transient))
             summary["figures"] = [f.name for f in figs]
-            summary["figure_captions"] = {f.name: getattr(f, "caption", "") for f in figs}
+            summary["figure_captions"] = {f.name: f.caption for f in figs}
         write_json(Path(tmp) / "summary.json", summary)
         write_report(Path(tmp) / "report.md", summary, sm, runs, units=U, paper_rows=rows)
     return summary
