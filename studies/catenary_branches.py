@@ -1,7 +1,8 @@
 """Figure of every catenary branch: profiles drawn from ``solve_line(..., n_points=...)``.
 
-Run from the repository root: PYTHONPATH=. python studies/catenary_branches.py [OUT.png]
-(default docs/figures/catenary_branches.png). About a second.
+Run from the repository root: PYTHONPATH=. python studies/catenary_branches.py [OUT.png [ARCHES.png]]
+(default docs/figures/catenary_branches.png and docs/figures/catenary_arches.png, the branches
+with buoyant elements: arches between contact stretches and tents of slack lines). A few seconds.
 """
 
 import math
@@ -48,13 +49,33 @@ CASES = [
     ("buoyant segment (w < 0)", [seg(1000, {"w": -100.0, "EA": 1e9})], 500, 700, {}),
 ]
 
+BUOYANT = {"w": -800.0, "EA": 5e8}            # buoyancy modules over a segment
 
-def main(out="docs/figures/catenary_branches.png"):
-    n = len(CASES)
+ARCH_CASES = [
+    ("buoy lifts the lying line: arch", [seg(400, CH), PointBody(-2.5e5), seg(400, CH)], 740, 100, {}),
+    ("buoyant segment on the seabed, cb = 1", [seg(300, CH), seg(50, {"w": -1000.0, "EA": 1e9}), seg(400, CH)],
+     700, 100, {"cb": 1.0}),
+    ("lazy wave touching down twice", [seg(300, CH), seg(150, BUOYANT), seg(300, CH)], 640, 150, {}),
+    ("lazy wave, slope +3 deg, cb = 0.3", [seg(300, CH), seg(150, BUOYANT), seg(300, CH)], 640, 150 + 640 * T(3),
+     {"seabed_slope_deg": 3.0, "cb": 0.3}),
+    ("short anchor chain: arch lifts the anchor", [seg(30, CH), seg(100, BUOYANT), seg(600, {"w": 2000.0, "EA": 1e9})],
+     650, 100, {}),
+    ("slack line, buoy: vertical tent", [seg(400, CH), PointBody(-5e4), seg(400, CH)], 300, 100, {}),
+    ("slack lazy wave: tent on the anchor", [seg(30, CH), seg(100, BUOYANT), seg(600, {"w": 2000.0, "EA": 1e9})],
+     300, 100, {}),
+    ("friction holds the slack part: tent (cb = 0.5)", [seg(400, CH), PointBody(-1.5e5), seg(400, CH)], 640, 30,
+     {"cb": 0.5}),
+    ("fairlead on the seabed, buoy arch", [seg(400, CH), PointBody(-1e5), seg(400, CH)], 750, 0, {}),
+    ("buoyant line between two seabed points", [seg(300, {"w": -10.0, "EA": 1e9})], 200, 0, {}),
+]
+
+
+def main(out="docs/figures/catenary_branches.png", cases=CASES):
+    n = len(cases)
     cols = 4
     rows = math.ceil(n / cols)
     fig, axes = plt.subplots(rows, cols, figsize=(4.0 * cols, 3.0 * rows))
-    for ax, (title, segs, X, Z, kw) in zip(axes.flat, CASES):
+    for ax, (title, segs, X, Z, kw) in zip(axes.flat, cases):
         r = solve_line(segs, X, Z, n_points=400, **kw)
         s, x, z = r.profile
         ha = kw.get("anchor_height", 0.0)
@@ -88,4 +109,5 @@ def main(out="docs/figures/catenary_branches.png"):
 
 
 if __name__ == "__main__":
-    print(main(*sys.argv[1:]))
+    print(main(*sys.argv[1:2]))
+    print(main(*(sys.argv[2:3] or ["docs/figures/catenary_arches.png"]), cases=ARCH_CASES))
