@@ -8,6 +8,7 @@ fsolve on the numpy restoring force), and the Eq 14-style undamped period
 """
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -19,7 +20,7 @@ from symmoor.model import spar_model
 from symmoor.mooring import stiffness_matrix
 from symmoor import spar_linear as sl
 from symmoor import spectral
-from symmoor.model import dual_mean_tensions, mean_equilibrium, pose_of
+from symmoor.model import build_parts, dual_mean_tensions, mean_equilibrium, pose_of
 
 from oracles import fsolve_mean_offset, static_tensions
 
@@ -67,6 +68,15 @@ def test_dual_mean_tensions_from_the_graph_match_the_fsolve_oracle(case, parts, 
     np.testing.assert_allclose(T_bar, T_ref, rtol=1e-6)
     # the windward and leeward lines differ by far more than that tolerance
     assert max(T_ref) / min(T_ref) > 1.5
+
+
+def test_mean_equilibrium_is_taken_after_the_start_up_ramp(case, static_op):
+    # with a 100 s ramp the mean loads are ramped from 0 at t = 0: the equilibrium is taken at
+    # t = ramp_time, where the ramp is 1, so the mean position is the unramped case's
+    ramped = replace(case, environment=replace(case.environment, ramp_time=100.0))
+    parts = build_parts(ramped, 60.0, window=None)
+    q = pose_of(mean_equilibrium(parts))
+    np.testing.assert_allclose(q, sl.pose_of(static_op), rtol=1e-9, atol=1e-9)
 
 
 def test_mean_load_parameters_keep_only_the_mean_drift(case, parts, static_op):
