@@ -72,7 +72,9 @@ def test_storm_application_study(tmp_path):
     assert set(summary["models"]) == {"static", "storm", "dual", "sls", "wiechert", "creep"}
     data = json.loads((tmp_path / "storm" / "summary.json").read_text())
     verdicts = {r["claim"]: r["verdict"] for r in data["checklist"]}
-    assert all(v == "holds" or v.startswith("does not hold") for v in verdicts.values()), verdicts
+    # every row has a verdict: "holds", "does not hold[: why]", or "information" (the sls vs
+    # creep comparison, a statement the paper does not make)
+    assert all(v in ("holds", "information") or v.startswith("does not hold") for v in verdicts.values()), verdicts
     # the line-break statements the quick study is built to check (600 s, breaks at 0 and
     # 300 s) hold; the 3-hour statistics of the others need the full run (SYMMOOR_FULL=1)
     expected = {
