@@ -12,9 +12,9 @@ What is measured (the last printed line is one JSON object of the figures):
 * ``compile_s``: building the paper spar's model and JIT-compiling its chunk integrator in
   this process (paid once; the pool's forked workers inherit it, each Dask worker pays it
   once at its first job, ``dask_warmup_s``).
-* ``runs_per_min_sequential``: ``--runs`` jobs (SLS, intact, seeds x headings, so that each
-  job has its own forcing tables and metocean parameters) one after the other in this process
-  with the compiled model.
+* ``runs_per_min_sequential``: ``--runs`` jobs (SLS, intact, seeds x 2 headings: each seed's
+  forcing tables are computed once per worker and reused by its second heading, as in a
+  sweep) one after the other in this process with the compiled model.
 * ``runs_per_min_pool``: ``--runs`` other jobs on :func:`symmoor.sweep.run_sweep`'s default
   executor, a forked process pool of ``--workers`` processes, timed from the call (pool start
   included) to the last result.
@@ -72,12 +72,14 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="300 s runs, 4 per executor, no big sweep")
     ap.add_argument("--duration", type=float, default=None, help="run length [s] (default 10800)")
-    ap.add_argument("--runs", type=int, default=None, help="jobs per executor (default 6)")
+    ap.add_argument("--runs", type=int, default=None, help="jobs per executor (default 8: 4 seeds x 2 headings)")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--no-big", action="store_true", help="skip the 64-run example sweep")
     args = ap.parse_args()
     duration = args.duration or (300.0 if args.quick else 10800.0)
-    n = args.runs or (4 if args.quick else 6)
+    # seeds x 2 headings with as many seeds per executor as a multiple of the workers, so that
+    # each executor computes the same number of forcing-table sets (a worker keeps its tables)
+    n = args.runs or (4 if args.quick else 8)
     big = not (args.no_big or args.quick)
     single_thread_blas()
     settings = {"duration": duration, "transient": min(1200.0, duration / 3), "jit": True}
