@@ -1023,8 +1023,11 @@ def _reverse(line: Line, X, Z, hB, max_strain):
     """Anchor higher above the seabed than the fairlead: solve the line from its fairlead end
     (the lower end then carries the inner, bracketed anchor-side solve), map back."""
     rev = Line(line.L[::-1], line.w[::-1], line.EA[::-1], line.P[::-1], 0.0, hB, -line.slope_deg)
-    s = solve(rev, X, -Z, max_strain)
-    t = line.t
+    return _from_reversed(solve(rev, X, -Z, max_strain), line.t)
+
+
+def _from_reversed(s: Solution, t):
+    """The solution ``s`` of the reversed line (:func:`_reverse`) seen from the anchor again."""
     # (X', Z', h_a') = (X, -Z, Z + h_a - X t); forces mirror with M = diag(1, -1)
     dA, Kp = s.dA, s.K
     bx = (dA[0][0] - t * s.dA_ha[0], dA[1][0] - t * s.dA_ha[1])
@@ -1220,11 +1223,12 @@ def solve_single(X, Z, L, w, EA, cb=0.0, ha=0.0, slope_deg=0.0) -> Solution | No
     hB = Z + ha - X * t
     tolz = 1e-12 * (L + abs(X) + abs(Z))
     if hB <= tolz:
-        if ha != 0.0 or hB < -tolz or w < 0.0 or not held:
+        if ha != 0.0 or hB < -tolz or w < 0.0:
             return None
-        return _single_seabed(X / ca, L, w, EA, cbe, ca, sa, t)
-    if ha > 0.0 and hB < ha:
-        return None                               # solved from the fairlead end (_reverse)
+        return _single_seabed(X / ca, L, w, EA, cbe, ca, sa, t, held)
+    if ha > 0.0 and hB < ha:                      # the general solve works from the fairlead end
+        s = solve_single(X, -Z, L, w, EA, 0.0, hB, -slope_deg) if slope_deg == 0.0 else None
+        return None if s is None or s.branch != "slack" else _from_reversed(s, t)
     # slack: vertical hang from the fairlead (and from a raised anchor), the rest lying
     a2 = w / (2.0 * EA)
     full = a2 * L * L + L                         # height a hang of the whole line reaches
@@ -1266,24 +1270,31 @@ def solve_single(X, Z, L, w, EA, cb=0.0, ha=0.0, slope_deg=0.0) -> Solution | No
     return out
 
 
-def _single_seabed(D, L, w, EA, cbe, ca, sa, t):
-    """One segment lying on a seabed that holds it (``D`` the along-slope span): slack, or
-    stretched with the friction ``r = w (sin a + cb cos a)`` per metre taking up the tension
-    toward the anchor (reaching zero before it when the stretch is small)."""
+def _single_seabed(D, L, w, EA, cbe, ca, sa, t, held):
+    """One segment lying on the seabed (``D`` the along-slope span): slack, or stretched with
+    the slope and friction ``r = w (sin a + cb cos a)`` per metre taking up the tension toward
+    the anchor (reaching zero before it when the stretch is small). ``None`` where a part
+    without tension would slide (the seabed does not hold it: the general solver decides)."""
     if D <= L:
+        if not held:
+            return None
         return Solution(0.0, 0.0, 0.0, 0.0, [[0.0, 0.0], [-t * w, w]], L, "seabed-slack",
                         [("anchor", 0.0, 0.0), ("heap", 0, L, L, D)], 0, [[0.0, 0.0], [0.0, 0.0]])
     r = w * (sa + cbe * ca)
     E = D - L                                       # stretch
     if r > 0.0 and E < 0.5 * r * L * L / EA:        # tension zero over part of the line
+        if not held:
+            return None
         T = math.sqrt(2.0 * r * EA * E)
         TA, k, kA = 0.0, r * EA / T, 0.0
     else:                                           # D = L + (T L - r L^2 / 2) / EA
         T = EA * E / L + 0.5 * r * L
         TA = T - r * L
+        if not (held or T > 0.0 and TA > 0.0):      # taut all along: nothing slides
+            return None
         k = kA = EA / L
     out = Solution(T * ca, T * sa, TA * ca, TA * sa, [[k * ca * ca, k * ca * sa], [k * sa * ca, k * sa * sa]],
                    L, "seabed", [("anchor", TA * ca, TA * sa), ("bed", 0, L, T, r)], 0,
                    [[kA * ca * ca, kA * ca * sa], [kA * sa * ca, kA * sa * sa]])
-    out.strain = T / EA
+    out.strain = max(T, TA) / EA
     return out

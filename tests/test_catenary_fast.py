@@ -1,10 +1,11 @@
 """The single-segment fast path (``catenary_scalar.solve_single``, used by ``solve_segment``)
 against the general scalar solver (``catenary_scalar.solve``) at seeded random inputs of every
 closed-form branch: lying on the seabed (slack, stretched with and without friction, the
-tension reaching zero before the anchor or not, flat and sloped), slack hang, slack U (raised
-anchor) and taut vertical lines. The general solver reaches the same answers by a different
-route (Newton/bisection over the seabed march, the multi-segment hang and vertical solvers),
-so agreement checks the closed forms; the branch boundaries (where the fast path must hand
+tension reaching zero before the anchor or not, flat and sloped, taut on a slope too steep for
+the friction), slack hang, slack U (raised
+anchor; fairlead above or below it) and taut vertical lines. The general solver reaches the
+same answers by a different route (Newton/bisection over the seabed march, the multi-segment
+hang and vertical solvers), so agreement checks the closed forms; the branch boundaries (where the fast path must hand
 over) are sampled densely, and a fast answer where the general solver refuses fails.
 """
 
@@ -37,8 +38,12 @@ def _compare(f, g, scale_F, rtol):
     for a, b in zip(f.dB_ha + f.dA_ha, g.dB_ha + g.dA_ha):
         assert _close(a, b, abs(a) + abs(b), rtol), (f.branch, f.dB_ha, g.dB_ha, f.dA_ha, g.dA_ha)
     assert _close(f.strain, g.strain, 0.0, rtol)
-    assert len(f.pieces) == len(g.pieces)
-    for p, q in zip(f.pieces, g.pieces):
+    fp, gp = f.pieces, g.pieces
+    if gp and gp[0] == "reversed":              # solved from the fairlead end
+        assert fp[0] == "reversed"
+        fp, gp = fp[1], gp[1]
+    assert len(fp) == len(gp)
+    for p, q in zip(fp, gp):
         assert p[0] == q[0] and len(p) == len(q), (f.pieces, g.pieces)
         for a, b in zip(p[1:], q[1:]):
             assert _close(a, b, scale_F, rtol), (p, q)
@@ -105,13 +110,16 @@ def test_fast_path_equals_the_general_solver_at_random_inputs():
         _compare(fast, gen, abs(w) * L + EA * 1e-12, rtol)
         key = fast.branch + (", friction" if fast.branch == "seabed" and cb > 0.0 else "") \
             + (", tension zero before the anchor" if fast.branch == "seabed" and fast.H_A == 0.0 else "") \
-            + (", sloped" if sl != 0.0 else "") + (", raised anchor" if ha > 0.0 else "")
+            + (", sloped" if sl != 0.0 else "") + (", raised anchor" if ha > 0.0 else "") \
+            + (", fairlead lower" if 0.0 < Z + ha - X * math.tan(math.radians(sl)) < ha else "")
         hits[key] = hits.get(key, 0) + 1
     print(f"\nfast path hits per branch: {dict(sorted(hits.items()))}; handed over to the general solver: "
           f"{handed_over}")
     for key in ("seabed", "seabed, friction", "seabed, friction, tension zero before the anchor",
                 "seabed, friction, sloped", "seabed, friction, tension zero before the anchor, sloped",
+                "seabed, sloped",
                 "seabed-slack", "seabed-slack, sloped", "slack", "slack, sloped", "slack, raised anchor",
+                "slack, raised anchor, fairlead lower",
                 "vertical", "vertical, raised anchor"):
         assert hits.get(key, 0) >= 10, (key, hits)
     assert handed_over >= 200                # the boundaries were sampled on both sides
