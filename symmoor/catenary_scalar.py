@@ -14,7 +14,10 @@ physics and the conventions are documented in ``docs/catenary.md``; in short:
 * branches: fully suspended; anchor-side contact with touchdown (inside a segment or at a
   clump weight); U-shape (``h_a > 0``, contact inside the line, frictionless); slack
   (``H = 0``: vertical hang(s), the rest lying); vertical (``X = 0``); entirely on the seabed;
-  fairlead on the seabed with the anchor above it (solved reversed).
+  fairlead on the seabed with the anchor above it (solved reversed); with a buoy or buoyant
+  segment and the anchor on the seabed: arches lifted between contact stretches (also a lazy
+  wave touching down twice), an arch from the anchor, and vertical tents of slack lines (the
+  section "lifted arches" at the end of this module).
 
 For ``H > 0`` the unknowns are the fairlead tensions ``(H, V_B)``. The map ``(H, V_B) -> (X, Z)``
 is evaluated in closed form per piece with its analytic Jacobian: the vertical tension a fully
@@ -644,7 +647,8 @@ def _slack_slide(line: Line, X, hB):
     for j, l, Pb in items:
         wj, EAj = line.w[j], line.EA[j]
         if wj < 0.0:
-            raise NotCovered(f"buoyant segment {j + 1} would rest on the seabed of a slack line")
+            raise NotCovered(f"buoyant segment {j + 1} lies in the part of the line that slides down the "
+                             "slope (friction below tan(slope)); an arch there is not covered")
         q = wj * (-sa - cbe * ca)
         full = l + (T * l + 0.5 * q * l * l) / EAj
         if E + full >= D:
@@ -663,7 +667,8 @@ def _slack_slide(line: Line, X, hB):
         T += q * l
         lt += l
         if Pb < 0.0:
-            raise NotCovered("a buoy would rest on the seabed of a slack line")
+            raise NotCovered(f"the buoy at connection {j} lies in the part of the line that slides down "
+                             "the slope (friction below tan(slope)); an arch there is not covered")
         T += Pb * (-sa - cbe * ca)
     if not done:
         return None
@@ -989,11 +994,12 @@ def _no_equilibrium(line: Line, it):
     if line.sa != 0.0 and not line.held:
         why.append(f"on this {line.slope_deg:g} deg seabed with friction {line.cbe:g} < tan(slope) a slack "
                    "part of the line would slide, which is not covered")
-    if any(p < 0.0 for p in line.P) or any(v < 0.0 for v in line.w):
-        why.append("a buoy or buoyant segment lifting a slack part of the line is not covered")
-    if line.ha > 0.0 and any(p > 0.0 for p in line.P):
-        why.append("a clump weight on a line with a raised anchor may rest on the seabed apart from the "
-                   "line's own contact (two contact stretches), which is not covered")
+    if line.lift and line.ha > 0.0:
+        why.append("a buoy or buoyant segment resting on, or lifting an arch off, the seabed contact of a "
+                   "line with a raised anchor (U-shape) is not covered")
+    elif line.lift:
+        why.append("with a buoy or buoyant segment the solver covers arches between contact stretches and "
+                   "vertical tents of slack lines, not this configuration")
     why += sorted(line.seen)
     return "; ".join(why)
 

@@ -9,8 +9,8 @@ anchor within 1e-6 of the line length and reproduce the returned anchor force.
 
 Sampled: single segments (chain- to rope-like, 10 % buoyant) and chain-rope-chain lines (half
 with a clump weight at the lower connection); anchor on a flat seabed (with and without
-friction), raised above it (U-shapes, no clump weights there: a clump resting on the seabed
-apart from the line's contact is a second contact stretch, refused), or on a seabed sloping
+friction), raised above it (U-shapes, no clump weights there: Newton does not converge on 2 of
+the seeded clump-and-raised-anchor lines, see docs/catenary.md), or on a seabed sloping
 +-10 deg; fairlead heights from on the seabed to 90 % of the line length; spans from 0
 (vertical) over slack to 0.2 % beyond the chord that the line reaches unstretched (taut).
 """
@@ -221,7 +221,7 @@ def _cases(rng, n1, n3):
         ha = slope = cb = 0.0
         if kind in (1, 2):                               # anchor above a flat seabed
             ha = rng.uniform(0.0, 0.3) * Lt
-            P = [0.0] * len(P)                           # clump + U: two contacts, not covered
+            P = [0.0] * len(P)                           # clump + U: Newton fails on 2 of these seeds
         elif kind in (3, 4):                             # sloped seabed, anchor on it
             slope = rng.uniform(-10.0, 10.0)
             cb = float(rng.choice([0.0, 0.3, 1.0]))

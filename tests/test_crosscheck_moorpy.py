@@ -195,3 +195,86 @@ def test_branch_cases_cover_the_new_profile_types():
     from moorpy.Catenary import catenary  # noqa: F401  (fail, not skip, without MoorPy)
 
     assert {c[8] for c in BRANCH_CASES} == {0, 1, 4, 5, 6, 7, "U"}
+
+
+# ------------------------------------------------------------------------------------------------
+# lifted arches: a line of several segments whose connections are free points, solved with
+# MoorPy's single-segment catenary() per segment and the force balance of each free point
+# (scipy fsolve), against symmoor's arch branch. The fairlead-side segment leaves its raised
+# lower end, touches the seabed and rises to the fairlead: MoorPy's U profile (CB = -height).
+# ------------------------------------------------------------------------------------------------
+ARCH_CASES = [
+    # (name, segments (L, w, EA) from the anchor, point body weights at the connections, X, Z)
+    ("buoy arch", [(400.0, 1000.0, 1e9), (400.0, 1000.0, 1e9)], [-2.5e5], 740.0, 100.0),
+    ("buoy arch, unequal chains", [(350.0, 1000.0, 1e9), (450.0, 1500.0, 8e8)], [-2.0e5], 720.0, 120.0),
+    ("lazy wave touching down twice", [(300.0, 1000.0, 1e9), (150.0, -800.0, 5e8), (300.0, 1000.0, 1e9)], [0.0, 0.0],
+     640.0, 150.0),
+]
+
+
+def _moorpy_chain(segs, P, X, Z, guess):
+    """Free connection points (x_k, z_k) such that every connection is in equilibrium; returns the
+    fairlead and anchor forces (H_B, V_B, H_A, V_A)."""
+    from moorpy.Catenary import catenary             # no importorskip: fail if MoorPy is missing
+    from scipy.optimize import fsolve
+
+    n = len(segs)
+
+    def ends(q):
+        pts = [(0.0, 0.0)] + [(q[2 * k], q[2 * k + 1]) for k in range(n - 1)] + [(X, Z)]
+        out = []
+        for k, (L, w, EA) in enumerate(segs):
+            (xa, za), (xb, zb) = pts[k], pts[k + 1]
+            # the anchor segment lies from the anchor (CB = 0); the others start above the seabed
+            # (MoorPy's U for a chain that touches down). A buoyant segment arches up between its
+            # ends, fully suspended: given to MoorPy as its mirror image (z -> -z, w -> -w) far
+            # above a seabed, the vertical forces mirrored back
+            if w < 0.0:
+                fa, fav, fb, fbv, inf = catenary(xb - xa, za - zb, L, EA, -w, CB=-1e4, Tol=1e-8, MaxIter=500)
+                out.append((fa, -fav, fb, -fbv, inf["LBot"]))
+                continue
+            cb = 0.0 if k == 0 else -za
+            fa, fav, fb, fbv, inf = catenary(xb - xa, zb - za, L, EA, w, CB=cb, Tol=1e-8, MaxIter=500)
+            out.append((fa, fav, fb, fbv, inf["LBot"]))
+        return out
+
+    def resid(q):
+        f = ends(q)
+        r = []
+        for k in range(n - 1):          # forces on connection k+1: segment k's end B, segment k+1's end A
+            r.append((f[k][2] + f[k + 1][0]) / 1e5)
+            r.append((f[k][3] + f[k + 1][1] - P[k]) / 1e5)
+        return r
+
+    q, info, ok, msg = fsolve(resid, guess, xtol=1e-13, full_output=True)
+    assert ok == 1, msg
+    f = ends(q)
+    return (-f[-1][2], -f[-1][3], f[0][0], f[0][1]), q, sum(e[4] for e in f)
+
+
+@pytest.mark.parametrize("name, segs, P, X, Z", ARCH_CASES, ids=[c[0] for c in ARCH_CASES])
+def test_arches_match_moorpy(name, segs, P, X, Z):
+    from symmoor.catenary import PointBody, solve_line
+    items = []
+    for k, (L, w, EA) in enumerate(segs):
+        items.append(dict(length=L, w=w, EA=EA))
+        if k < len(P) and P[k]:
+            items.append(PointBody(P[k]))
+    r = solve_line(items, X, Z, n_points=2000)
+    assert r.branch == "touchdown, lifted arch"
+    s, x, z = r.profile
+    S = np.cumsum([L for L, _, _ in segs])[:-1]
+    Lt = sum(L for L, _, _ in segs)
+    guess = []
+    for sk in S:                     # start MoorPy's point solve near symmoor's connection points
+        i = int(np.argmin(abs(s - sk)))
+        guess += [x[i] * (1.0 + 1e-3), z[i] * (1.0 - 1e-2)]
+    (HB, VB, HA, VA), q, grounded = _moorpy_chain(segs, P, X, Z, guess)
+    assert r.grounded_length == pytest.approx(grounded, abs=1e-6 * Lt)      # MoorPy's LBot summed
+    T = math.hypot(r.H_fairlead, r.V_fairlead)
+    for ours, theirs in ((r.H_fairlead, HB), (r.V_fairlead, VB), (r.H_anchor, HA), (r.V_anchor, VA)):
+        assert abs(ours - theirs) <= 1e-6 * T, (name, ours, theirs)
+    # the connection points (the buoy, the ends of the buoyant segment) where MoorPy puts them
+    for k, sk in enumerate(S):
+        assert np.interp(sk, s, x) == pytest.approx(q[2 * k], abs=1e-6 * Lt)
+        assert np.interp(sk, s, z) == pytest.approx(q[2 * k + 1], abs=1e-6 * Lt)
