@@ -772,14 +772,16 @@ def _on_seabed(line: Line, X):
     D = X / line.ca
     items = [(j, line.L[j], [0.0], line.P[j - 1] if j else 0.0) for j in range(n - 1, -1, -1)]
     ca, sa, t = line.ca, line.sa, line.t
+    if line.sa < 0.0 and not line.held:
+        # slides toward the fairlead: taut from the anchor down to where its tension (rising
+        # toward the anchor by w (|sin a| - cb cos a) per metre) is zero, the rest piled at the
+        # fairlead: the slack slide with a hang of zero height (the limit of a lifted fairlead).
+        # None: the line is too short for that, taut all along (solved below).
+        sol = _slack_slide(line, X, 0.0)
+        if sol is not None:
+            return sol
     if D <= line.Lt and not (line.sa == 0.0 or line.held):
-        if line.sa < 0.0:               # slides toward the fairlead: the mirror image
-            rev = Line(line.L[::-1], line.w[::-1], line.EA[::-1], line.P[::-1], line.cb, 0.0, -line.slope_deg)
-            r = _on_seabed(rev, X)
-            # ends swap, z mirrors: forces (H, V) -> (H, -V); derivatives along the seabed -> M J M
-            mir = lambda J: [[J[0][0], -J[0][1]], [-J[1][0], J[1][1]]]   # noqa: E731
-            return Solution(r.H_A, -r.V_A, r.H, -r.V, mir(r.dA), r.grounded, r.branch,
-                            ("reversed", r.pieces), 0, mir(r.K))
+        pass                            # rising toward the fairlead: slides to the anchor (below)
     elif D <= line.Lt:
         kv = line.w[-1]
         pieces: list[Piece] = [("anchor", 0.0, 0.0)] + [("heap", j, line.L[j], line.Lt, D) for j in range(n)]

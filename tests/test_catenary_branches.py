@@ -329,3 +329,27 @@ def test_batched_paths_equal_the_scalar_one_in_every_branch():
         assert g.H_fairlead[i] == pytest.approx(r.H_fairlead, rel=1e-10, abs=1e-9)
         assert g.stiffness[i, 1, 1] == pytest.approx(r.stiffness[1, 1], rel=1e-8)
     assert solve_line(segs, 200.0, 400.0).branch == "slack"
+
+
+@pytest.mark.parametrize("cb", [0.0, 0.1])
+@pytest.mark.parametrize("D", [900.0, 1000.5])
+def test_line_on_a_seabed_falling_to_the_fairlead_slides_and_piles_there(cb, D):
+    # seabed falling 10 deg toward the fairlead, friction below tan(10 deg), both ends on it: the
+    # line slides down and piles at the fairlead; from the anchor it is taut, its tension falling
+    # by q = w (sin 10 - cb cos 10) per metre to zero at the pile, so the taut length x closes the
+    # along-slope span D: x + q x^2 / (2 EA) = D, anchor tension q x (force balance of the taut
+    # part). D = 1000.5 > L: longer than the line, still within its own-weight stretch (this
+    # used to return a line with no tension that did not reach the fairlead). The same forces as
+    # the fairlead lifted by 1e-7 m (continuity with the slack slide).
+    L_, w_, EA_, a = 1000.0, 1000.0, 1e7, math.radians(10.0)
+    q = w_ * (math.sin(a) - cb * math.cos(a))
+    x = 2.0 * D / (1.0 + math.sqrt(1.0 + 2.0 * q * D / EA_))
+    assert x < L_
+    X = D * math.cos(a)
+    r = solve_segment(X, -X * math.tan(a), L_, EA_, w_, cb, seabed_slope_deg=-10.0)
+    assert r.H_fairlead == 0.0 and r.V_fairlead == 0.0
+    assert math.hypot(r.H_anchor, r.V_anchor) == pytest.approx(q * x, rel=1e-9)
+    assert r.V_anchor / r.H_anchor == pytest.approx(-math.tan(a), rel=1e-12)
+    up = solve_segment(X, -X * math.tan(a) + 1e-7, L_, EA_, w_, cb, seabed_slope_deg=-10.0)
+    assert up.H_anchor == pytest.approx(r.H_anchor, rel=1e-6)
+    assert up.V_fairlead == pytest.approx(r.V_fairlead, abs=1e-3)
