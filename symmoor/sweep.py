@@ -30,7 +30,7 @@ import re
 import sys
 import time
 from collections.abc import Callable, Iterable, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import asdict, dataclass, field, replace
 from dataclasses import replace as _r
 from pathlib import Path
@@ -670,7 +670,7 @@ def run_sweep(jobs: Sequence[Job], executor=None, *, out: str | Path | None = No
     tic = time.perf_counter()
     own = executor is None and bool(todo)
     blas = single_thread_blas() if own else None
-    n_workers = 1
+    n_workers: int | None = None
     if own:
         n_workers = workers or min(len(todo), os.cpu_count() or 1)
         executor = default_executor(n_workers, warm=todo[:1])
@@ -680,10 +680,9 @@ def run_sweep(jobs: Sequence[Job], executor=None, *, out: str | Path | None = No
         n_workers = _executor_workers(executor)
     results: dict[str, dict] = dict(done)
     first = len(done)
+    feeder = _Feeder(executor, todo, n_workers)
     try:
-        futures = {executor.submit(run_job, j): j for j in submission_order(todo, n_workers)}
-        for fut in as_completed(futures):
-            job = futures[fut]
+        for fut, job in feeder:
             try:
                 rec = fut.result()
             except Exception as err:  # noqa: BLE001 - a worker died: record, go on
@@ -701,8 +700,7 @@ def run_sweep(jobs: Sequence[Job], executor=None, *, out: str | Path | None = No
                 left = el / fresh * (total - n_done) if fresh else None
                 progress(n_done, n_failed, total, el, left)
     except BaseException:
-        for f in futures if "futures" in locals() else ():
-            f.cancel()
+        feeder.cancel()
         raise
     finally:
         if own:
@@ -711,16 +709,71 @@ def run_sweep(jobs: Sequence[Job], executor=None, *, out: str | Path | None = No
     return [results[i] for i in ids]
 
 
-def _executor_workers(executor) -> int:
+def _executor_workers(executor) -> int | None:
     """How many jobs ``executor`` runs at once, where it says (a Dask executor: the threads of
-    its cluster's workers; a process or thread pool: its size), else 1."""
+    its cluster's workers; a process or thread pool: its size), else ``None``."""
     client = getattr(executor, "_client", None)
     try:
         if client is not None:
             return max(1, sum(client.nthreads().values()))
-        return max(1, int(getattr(executor, "_max_workers", 1)))
-    except Exception:  # noqa: BLE001 - only an ordering hint
-        return 1
+        n = getattr(executor, "_max_workers", None)
+        return None if n is None else max(1, int(n))
+    except Exception:  # noqa: BLE001 - only a scheduling hint
+        return None
+
+
+class _Feeder:
+    """Submits the jobs of a sweep and yields ``(future, job)`` as they finish.
+
+    With the executor's worker count known, only that many jobs are in flight: when one
+    finishes, the next job submitted is one sharing its forcing tables (:func:`tables_key`),
+    which the worker that just became free takes, so that it reuses the tables it holds
+    (a job of a table group no worker runs yet otherwise). Without it every job is submitted
+    at once in :func:`submission_order`."""
+
+    def __init__(self, executor, jobs: Sequence[Job], workers: int | None):
+        self.executor, self.limit = executor, workers
+        self.groups: dict = {}
+        for j in jobs:
+            self.groups.setdefault(tables_key(j), []).append(j)
+        self.in_flight: dict = {}
+
+    def _submit(self, job: Job) -> None:
+        self.in_flight[self.executor.submit(run_job, job)] = job
+
+    def _next(self, key=None) -> Job | None:
+        if not self.groups.get(key):
+            left = [k for k, q in self.groups.items() if q]
+            if not left:
+                return None
+            busy = {tables_key(j) for j in self.in_flight.values()}
+            idle = [k for k in left if k not in busy]
+            key = idle[0] if idle else max(left, key=lambda k: len(self.groups[k]))
+        return self.groups[key].pop(0)
+
+    def __iter__(self):
+        if self.limit is None:
+            for j in submission_order([j for q in self.groups.values() for j in q]):
+                self._submit(j)
+            self.groups = {}
+        else:
+            for _ in range(self.limit):
+                job = self._next()
+                if job is None:
+                    break
+                self._submit(job)
+        while self.in_flight:
+            finished, _ = wait(list(self.in_flight), return_when=FIRST_COMPLETED)
+            for fut in finished:
+                job = self.in_flight.pop(fut)
+                nxt = self._next(tables_key(job))
+                if nxt is not None:
+                    self._submit(nxt)
+                yield fut, job
+
+    def cancel(self) -> None:
+        for f in self.in_flight:
+            f.cancel()
 
 
 def submission_order(jobs: Sequence[Job], workers: int = 1) -> list[Job]:
