@@ -241,3 +241,35 @@ def test_arch_from_the_anchor_lifts_it():
 def test_still_refused_with_a_reason(segs, X, Z, kw, why):
     with pytest.raises(CatenaryError, match=why):
         solve_line(segs, X, Z, **kw)
+
+
+def test_slack_tent_standing_on_the_anchor():
+    # 30 m chain (w 1000) / 100 m buoyant (w -800, EA 5e8) / 600 m chain (w 2000), slack (H = 0):
+    # the buoyant segment folds up vertically over the anchor. Anchor leg: the 30 m chain, then
+    # u1 of the buoyant segment up to the peak (V = 0 there): V_A = 800 u1 - 30 * 1000 (the
+    # uplift on the anchor). Other leg: the rest u3 = 100 - u1 down, then chain l3 with
+    # 2000 l3 = 800 u3 down to its foot (V = 0). Both legs reach the peak: heights equal,
+    # elastic stretch integral V / EA included; solved here by brentq on u1.
+    def heights(u1):
+        VA = 800.0 * u1 - 30e3
+        u3 = 100.0 - u1
+        l3 = 800.0 * u3 / 2000.0
+        hA = 30.0 + (VA + 15e3) * 30.0 / EA + u1 + (VA + 30e3) * u1 / (2.0 * 5e8)
+        hB = u3 + 800.0 * u3 * u3 / (2.0 * 5e8) + l3 + 2000.0 * l3 * l3 / (2.0 * EA)
+        return hA - hB, VA, hA, l3 + u3 - u1
+    u1 = brentq(lambda u: heights(u)[0], 37.5, 100.0, xtol=1e-13)
+    _, VA, peak, _ = heights(u1)
+    r = solve_line([ch(30.0), ch(100.0, -800.0, 5e8), ch(600.0, 2000.0)], 300.0, 100.0, n_points=7300)
+    assert r.branch == "slack, tent from the anchor"
+    assert r.H_anchor == 0.0 and r.V_anchor == pytest.approx(VA, rel=1e-9)
+    s, x, z = r.profile
+    i = int(np.argmin(abs(s - 30.0)))                 # top of the anchor chain (a sampled piece end)
+    assert s[i] == pytest.approx(30.0) and z[i] == pytest.approx(30.0 + (VA + 15e3) * 30.0 / EA, rel=1e-12)
+    u3 = 100.0 - u1
+    tent = s <= 130.0 + 0.4 * u3 + 1e-9
+    assert 0.0 <= peak - z[tent].max() <= 0.1         # the fold's peak, sampled every 0.1 m
+    assert np.ptp(x[tent]) < 1e-9                     # vertical over the anchor
+    assert abs(z[tent][-1]) < 1e-9                    # the other leg's foot on the seabed
+    lh = _hang_length(100.0, 2000.0, EA)
+    assert r.grounded_length == pytest.approx(730.0 - 130.0 - 0.4 * u3 - lh, rel=1e-12)
+    assert r.V_fairlead == pytest.approx(2000.0 * lh, rel=1e-12)
