@@ -393,10 +393,9 @@ class Line:
     def _weight_below(self, H, Vt, kind, k):
         w, L, P = self.w, self.L, self.P
         u = sum(w[j] * L[j] for j in range(k)) + sum(P[j] for j in range(k))
-        if kind == "in":
-            u += (H * self.t - (Vt[k] - w[k] * L[k]))
-        else:
-            u += w[k] * L[k]
+        # the anchor-side weight of the fully suspended shape: at a clump touchdown up to the
+        # part of the clump the anchor side carries when it just touches (point contact)
+        u += (H * self.t - (Vt[k] - w[k] * L[k]))
         return u
 
     def _u_shape(self, H, VB, Vt, kind, k, u, pieces, flags):
@@ -429,12 +428,12 @@ class Line:
             wl = w[m] * L[m]
             if w[m] <= 0.0:
                 raise NotCovered(f"segment {m + 1} (w <= 0) between the anchor and the seabed contact")
-            if rem <= wl or m == k:
+            if rem <= wl or (m == k and kind == "in"):
                 l_a = min(rem / w[m], L[m])
                 break
             rem -= wl
-            if rem <= P[m]:
-                lo_kind, part, l_a = "conn", rem, L[m]
+            if rem <= P[m] or m == k:       # m == k: only the touchdown clump rests (point contact)
+                lo_kind, part, l_a = "conn", min(rem, P[m]), L[m]
                 break
             rem -= P[m]
             m += 1
@@ -977,7 +976,8 @@ def _susp_solution(line: Line, X, Z, guess=None):
         dA_ha = (dHA + gHA[0] * dB_ha[0] + gHA[1] * dB_ha[1], dVA + gVA[0] * dB_ha[0] + gVA[1] * dB_ha[1])
     if flags:
         raise NotCovered(_flag_text(line, sorted(flags)))
-    kind = "suspended" if grounded == 0.0 else ("U-shape" if line.ha > 0.0 else "touchdown")
+    rests = any(p[0] == "clump" and p[2] > 0.0 for p in pieces)      # a clump alone on the seabed
+    kind = "suspended" if grounded == 0.0 and not rests else ("U-shape" if line.ha > 0.0 else "touchdown")
     if line.arches or line.tents:
         kind = branch_name(line, "touchdown")
     if kind == "touchdown" and any(p[0] == "pile" for p in pieces):

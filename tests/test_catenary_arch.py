@@ -273,3 +273,50 @@ def test_slack_tent_standing_on_the_anchor():
     lh = _hang_length(100.0, 2000.0, EA)
     assert r.grounded_length == pytest.approx(730.0 - 130.0 - 0.4 * u3 - lh, rel=1e-12)
     assert r.V_fairlead == pytest.approx(2000.0 * lh, rel=1e-12)
+
+
+# a raised anchor (224.5 m) and a clump weight: as the span grows the clump's contact shrinks
+# from a stretch of lying chain to the clump alone on the seabed (kinks on both sides, part of
+# its weight carried by each side), then the line lifts off: forces continuous across both
+CLUMP_U = [dict(length=336.0, w=540.0, EA=2e9), PointBody(132e3), dict(length=740.0, w=127.5, EA=2.8e8),
+           dict(length=269.0, w=540.0, EA=6.4e8)]
+
+
+def _u(X):
+    r = solve_line(CLUMP_U, X, 666.4, anchor_height=224.5, n_points=3)
+    return r, np.array([r.H_fairlead, r.V_fairlead, r.H_anchor, r.V_anchor])
+
+
+@pytest.mark.parametrize("side", ["stretch to point", "point to suspended"])
+def test_clump_alone_on_the_seabed_is_continuous(side):
+    def state(r):
+        return r.grounded_length > 0.0 if side == "stretch to point" else r.branch == "U-shape"
+    Xa, Xb = (650.0, 687.7) if side == "stretch to point" else (687.7, 720.0)
+    ra, rb = _u(Xa)[0], _u(Xb)[0]
+    assert state(ra) and not state(rb)
+    assert ra.branch == "U-shape" and rb.branch == ("U-shape" if side == "stretch to point" else "suspended")
+    for _ in range(60):
+        Xm = 0.5 * (Xa + Xb)
+        if state(_u(Xm)[0]):
+            Xa = Xm
+        else:
+            Xb = Xm
+    fa, fb = _u(Xa)[1], _u(Xb)[1]
+    assert abs(fa - fb).max() <= 1e-6 * abs(fa).max()
+
+
+def test_clump_alone_on_the_seabed_stiffness_and_balance():
+    r, f = _u(687.7)
+    assert r.branch == "U-shape" and r.grounded_length == 0.0
+    # vertical balance of the whole line: V_B - V_A = weight - the clump's seabed reaction, and
+    # the reaction lies between 0 and the clump's weight
+    W = 336.0 * 540.0 + 132e3 + 740.0 * 127.5 + 269.0 * 540.0
+    R = W - (r.V_fairlead - r.V_anchor)
+    assert 0.0 < R < 132e3
+    d = 1e-4
+    fd = np.empty((2, 2))
+    for j, (dx, dz) in enumerate([(d, 0.0), (0.0, d)]):
+        p = solve_line(CLUMP_U, 687.7 + dx, 666.4 + dz, anchor_height=224.5)
+        m = solve_line(CLUMP_U, 687.7 - dx, 666.4 - dz, anchor_height=224.5)
+        fd[:, j] = [(p.H_fairlead - m.H_fairlead) / (2 * d), (p.V_fairlead - m.V_fairlead) / (2 * d)]
+    assert np.allclose(r.stiffness, fd, rtol=1e-5, atol=1e-5 * np.abs(r.stiffness).max())

@@ -9,8 +9,8 @@ anchor within 1e-6 of the line length and reproduce the returned anchor force.
 
 Sampled: single segments (chain- to rope-like, 10 % buoyant) and chain-rope-chain lines (half
 with a clump weight at the lower connection); anchor on a flat seabed (with and without
-friction), raised above it (U-shapes, no clump weights there: Newton does not converge on 2 of
-the seeded clump-and-raised-anchor lines, see docs/catenary.md), or on a seabed sloping
+friction), raised above it (U-shapes, with the clump weights: a clump may rest alone on the
+seabed, a point contact), or on a seabed sloping
 +-10 deg; fairlead heights from on the seabed to 90 % of the line length; spans from 0
 (vertical) over slack to 0.2 % beyond the chord that the line reaches unstretched (taut).
 """
@@ -117,7 +117,8 @@ def _implied(case, r):
             V = wk.next_segment(V)
         foot = -wk.z                                    # height of the hang
         return 0.0, foot - hB, r.H_anchor, r.V_anchor   # heap: x closes within the lying length
-    if r.grounded_length == 0.0:                        # fully suspended
+    contact = r.grounded_length > 0.0 or r.branch == "U-shape"     # a clump alone may rest (point)
+    if not contact:                                     # fully suspended
         for j in range(len(L) - 1, -1, -1):
             V = wk.hang(H, V, L[j])
             if j:
@@ -131,7 +132,7 @@ def _implied(case, r):
         wj = w[wk.j]
         g = V - H * t
         if Ls is None:
-            if r.grounded_length > 0.0 and wj > 0 and g <= wj * wk.left and g >= 0:
+            if contact and wj > 0 and g <= wj * wk.left and g >= 0:
                 V = wk.hang(H, V, g / wj)
                 s_done += g / wj
                 break
@@ -144,7 +145,7 @@ def _implied(case, r):
             return X + wk.x, Z + wk.z, H, V             # fully suspended
         s_done += wk.left
         V = wk.hang(H, V, wk.left)
-        if Ls is None and r.grounded_length > 0.0 and V - H * t > 0 and V - H * t - wk.P[wk.j - 1] <= 0:
+        if Ls is None and contact and V - H * t > 0 and V - H * t - wk.P[wk.j - 1] <= 0:
             break                                       # touchdown at a clump (U side)
         if Ls is not None and abs(Ls - s_done) <= 1e-9 * Lt:
             break                                       # touchdown at a connection
@@ -221,7 +222,6 @@ def _cases(rng, n1, n3):
         ha = slope = cb = 0.0
         if kind in (1, 2):                               # anchor above a flat seabed
             ha = rng.uniform(0.0, 0.3) * Lt
-            P = [0.0] * len(P)                           # clump + U: Newton fails on 2 of these seeds
         elif kind in (3, 4):                             # sloped seabed, anchor on it
             slope = rng.uniform(-10.0, 10.0)
             cb = float(rng.choice([0.0, 0.3, 1.0]))
