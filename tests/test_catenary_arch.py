@@ -241,3 +241,82 @@ def test_arch_from_the_anchor_lifts_it():
 def test_still_refused_with_a_reason(segs, X, Z, kw, why):
     with pytest.raises(CatenaryError, match=why):
         solve_line(segs, X, Z, **kw)
+
+
+def test_slack_tent_standing_on_the_anchor():
+    # 30 m chain (w 1000) / 100 m buoyant (w -800, EA 5e8) / 600 m chain (w 2000), slack (H = 0):
+    # the buoyant segment folds up vertically over the anchor. Anchor leg: the 30 m chain, then
+    # u1 of the buoyant segment up to the peak (V = 0 there): V_A = 800 u1 - 30 * 1000 (the
+    # uplift on the anchor). Other leg: the rest u3 = 100 - u1 down, then chain l3 with
+    # 2000 l3 = 800 u3 down to its foot (V = 0). Both legs reach the peak: heights equal,
+    # elastic stretch integral V / EA included; solved here by brentq on u1.
+    def heights(u1):
+        VA = 800.0 * u1 - 30e3
+        u3 = 100.0 - u1
+        l3 = 800.0 * u3 / 2000.0
+        hA = 30.0 + (VA + 15e3) * 30.0 / EA + u1 + (VA + 30e3) * u1 / (2.0 * 5e8)
+        hB = u3 + 800.0 * u3 * u3 / (2.0 * 5e8) + l3 + 2000.0 * l3 * l3 / (2.0 * EA)
+        return hA - hB, VA, hA, l3 + u3 - u1
+    u1 = brentq(lambda u: heights(u)[0], 37.5, 100.0, xtol=1e-13)
+    _, VA, peak, _ = heights(u1)
+    r = solve_line([ch(30.0), ch(100.0, -800.0, 5e8), ch(600.0, 2000.0)], 300.0, 100.0, n_points=7300)
+    assert r.branch == "slack, tent from the anchor"
+    assert r.H_anchor == 0.0 and r.V_anchor == pytest.approx(VA, rel=1e-9)
+    s, x, z = r.profile
+    i = int(np.argmin(abs(s - 30.0)))                 # top of the anchor chain (a sampled piece end)
+    assert s[i] == pytest.approx(30.0) and z[i] == pytest.approx(30.0 + (VA + 15e3) * 30.0 / EA, rel=1e-12)
+    u3 = 100.0 - u1
+    tent = s <= 130.0 + 0.4 * u3 + 1e-9
+    assert 0.0 <= peak - z[tent].max() <= 0.1         # the fold's peak, sampled every 0.1 m
+    assert np.ptp(x[tent]) < 1e-9                     # vertical over the anchor
+    assert abs(z[tent][-1]) < 1e-9                    # the other leg's foot on the seabed
+    lh = _hang_length(100.0, 2000.0, EA)
+    assert r.grounded_length == pytest.approx(730.0 - 130.0 - 0.4 * u3 - lh, rel=1e-12)
+    assert r.V_fairlead == pytest.approx(2000.0 * lh, rel=1e-12)
+
+
+# a raised anchor (224.5 m) and a clump weight: as the span grows the clump's contact shrinks
+# from a stretch of lying chain to the clump alone on the seabed (kinks on both sides, part of
+# its weight carried by each side), then the line lifts off: forces continuous across both
+CLUMP_U = [dict(length=336.0, w=540.0, EA=2e9), PointBody(132e3), dict(length=740.0, w=127.5, EA=2.8e8),
+           dict(length=269.0, w=540.0, EA=6.4e8)]
+
+
+def _u(X):
+    r = solve_line(CLUMP_U, X, 666.4, anchor_height=224.5, n_points=3)
+    return r, np.array([r.H_fairlead, r.V_fairlead, r.H_anchor, r.V_anchor])
+
+
+@pytest.mark.parametrize("side", ["stretch to point", "point to suspended"])
+def test_clump_alone_on_the_seabed_is_continuous(side):
+    def state(r):
+        return r.grounded_length > 0.0 if side == "stretch to point" else r.branch == "U-shape"
+    Xa, Xb = (650.0, 687.7) if side == "stretch to point" else (687.7, 720.0)
+    ra, rb = _u(Xa)[0], _u(Xb)[0]
+    assert state(ra) and not state(rb)
+    assert ra.branch == "U-shape" and rb.branch == ("U-shape" if side == "stretch to point" else "suspended")
+    for _ in range(60):
+        Xm = 0.5 * (Xa + Xb)
+        if state(_u(Xm)[0]):
+            Xa = Xm
+        else:
+            Xb = Xm
+    fa, fb = _u(Xa)[1], _u(Xb)[1]
+    assert abs(fa - fb).max() <= 1e-6 * abs(fa).max()
+
+
+def test_clump_alone_on_the_seabed_stiffness_and_balance():
+    r, f = _u(687.7)
+    assert r.branch == "U-shape" and r.grounded_length == 0.0
+    # vertical balance of the whole line: V_B - V_A = weight - the clump's seabed reaction, and
+    # the reaction lies between 0 and the clump's weight
+    W = 336.0 * 540.0 + 132e3 + 740.0 * 127.5 + 269.0 * 540.0
+    R = W - (r.V_fairlead - r.V_anchor)
+    assert 0.0 < R < 132e3
+    d = 1e-4
+    fd = np.empty((2, 2))
+    for j, (dx, dz) in enumerate([(d, 0.0), (0.0, d)]):
+        p = solve_line(CLUMP_U, 687.7 + dx, 666.4 + dz, anchor_height=224.5)
+        m = solve_line(CLUMP_U, 687.7 - dx, 666.4 - dz, anchor_height=224.5)
+        fd[:, j] = [(p.H_fairlead - m.H_fairlead) / (2 * d), (p.V_fairlead - m.V_fairlead) / (2 * d)]
+    assert np.allclose(r.stiffness, fd, rtol=1e-5, atol=1e-5 * np.abs(r.stiffness).max())
