@@ -32,6 +32,14 @@ What is measured (the last printed line is one JSON object of the figures):
   them: ``overhead_fraction_fresh_tables`` / ``_reused_tables`` split the mean by that
   (``tables_reused_runs`` of the jobs reused), ``tables_fraction`` and
   ``outputs_and_rest_fraction`` (outputs, statistics, chunk bookkeeping) split the overhead.
+  The integration time is the IDAS calls alone (``SimResult.wall_s``: the time inside the
+  integrator's buffer trigger; argument copies, message capture and outputs are overhead).
+* ``overhead_fraction_example_mix``: the same per-run fractions weighted as in the shipped
+  example sweep ``kim2010_sweep.toml``, where a run computes fresh tables only for the first
+  run of each table set (:func:`symmoor.sweep.tables_key`: seed and sea state; headings and
+  damaged conditions share them): ``example_table_sets`` of ``example_runs`` runs fresh
+  (``f * fresh + (1 - f) * reused``, ``f`` = sets / runs, one worker holding each set; an
+  added figure, ``overhead_fraction`` keeps its definition).
 * ``cpu_per_run_ratio_pool`` / ``_dask``: CPU seconds per run in the workers over those in
   this process (about 1 when nothing oversubscribes the cores, whatever the load).
 * ``big_sweep_*``: ``symmoor sweep`` on the shipped example ``kim2010_sweep.toml`` (8 seeds x
@@ -55,8 +63,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from symmoor.sweep import (_model_for, _warm, dask_executor, make_jobs, run_sweep,  # noqa: E402
-                           single_thread_blas)
+from symmoor.sweep import (_model_for, _warm, dask_executor, load_sweep,  # noqa: E402
+                           make_jobs, run_sweep, single_thread_blas, tables_key)
 
 
 class Inline(Executor):
@@ -119,6 +127,13 @@ def main() -> int:
     for flag, key in ((False, "overhead_fraction_fresh_tables"), (True, "overhead_fraction_reused_tables")):
         f = [x for x, u in zip(fr, reused) if u == flag]
         out[key] = sum(f) / len(f) if f else None
+    ex_jobs = load_sweep(ROOT / "symmoor" / "cases" / "kim2010_sweep.toml").jobs
+    sets = len({tables_key(j) for j in ex_jobs})
+    out["example_runs"], out["example_table_sets"] = len(ex_jobs), sets
+    if out["overhead_fraction_fresh_tables"] is not None and out["overhead_fraction_reused_tables"] is not None:
+        f = sets / len(ex_jobs)
+        out["overhead_fraction_example_mix"] = (f * out["overhead_fraction_fresh_tables"]
+                                                + (1 - f) * out["overhead_fraction_reused_tables"])
     out["run_wall_s_sequential"] = per_run(recs, "wall_s")
     out["run_cpu_s_sequential"] = per_run(recs, "cpu_s")
     out["integration_s_sequential"] = [round(r["integration_s"], 2) for r in recs]

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import integrate
 from scipy.optimize import brentq
-from scipy.special import h1vp, jvp
+from scipy.special import hankel1, jv
 
 from .caseio import Table, heading_angle, read_array, read_flag, read_int  # noqa: F401
 from .constants import G, RHO_AIR, RHO_WATER
@@ -156,19 +156,31 @@ def cylinder_drift_coefficient(kR) -> np.ndarray:
     if kR.size == 0:
         return out
     nmaxs = [int(x + 4.0 * x ** (1.0 / 3.0) + 10) for x in kR]
-    # the Bessel ratios of the orders 0..nmax of every kR in one call each (elementwise: the
-    # same numbers as one call per kR, at a fraction of the cost)
-    orders = np.concatenate([np.arange(nm + 1) for nm in nmaxs])
-    args = np.repeat(kR, np.asarray(nmaxs) + 1)
-    ratios = np.split(jvp(orders, args) / h1vp(orders, args), np.cumsum(np.asarray(nmaxs) + 1)[:-1])
+    # the Bessel ratios J_n'/H_n' of the orders 0..nmax of every kR: J and H1 of the orders
+    # -1..nmax+1 in one call each, the derivatives by the recurrence scipy's jvp/h1vp use,
+    # (L_{n-1} - L_{n+1}) / 2 with the same operations (the same numbers, half the calls)
+    counts = np.asarray(nmaxs) + 3
+    orders = np.concatenate([np.arange(-1, nm + 2) for nm in nmaxs])
+    args = np.repeat(kR, counts)
+    lo = np.concatenate([s0 + np.arange(nm + 1) for s0, nm in zip(np.cumsum(counts) - counts, nmaxs)])
+    J, H = jv(orders, args), hankel1(orders, args)
+    dJ = (J[lo] + -1.0 * J[lo + 2]) / 2.0
+    dH = (H[lo] + -1.0 * H[lo + 2]) / 2.0
+    ratios = np.split(dJ / dH, np.cumsum(np.asarray(nmaxs) + 1)[:-1])
+    # the quadrature of one truncation order serves every kR of that order (the same
+    # numbers as building it per kR: only the cosines are shared)
+    quad: dict[int, tuple] = {}
     for j, x in enumerate(kR):
         nmax = nmaxs[j]
-        m = 4 * nmax + 8
-        th = 2.0 * math.pi * np.arange(m) / m
-        n = np.arange(nmax + 1)
-        c = -np.where(n == 0, 1.0, 2.0) * ratios[j]
-        S = np.cos(np.outer(th, n)) @ c
-        out[j] = np.mean(np.abs(S) ** 2 * (1.0 - np.cos(th))) / x
+        q = quad.get(nmax)
+        if q is None:
+            m = 4 * nmax + 8
+            th = 2.0 * math.pi * np.arange(m) / m
+            n = np.arange(nmax + 1)
+            q = quad[nmax] = (np.where(n == 0, 1.0, 2.0), np.cos(np.outer(th, n)), 1.0 - np.cos(th))
+        eps, cos_nth, weight = q
+        S = cos_nth @ (-eps * ratios[j])
+        out[j] = np.mean(np.abs(S) ** 2 * weight) / x
     return out
 
 

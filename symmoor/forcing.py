@@ -99,7 +99,11 @@ def tabulate(omega, coeff, dt: float, n: int, block: int = 256) -> tuple[np.ndar
     for start in range(0, n + 1, block):
         stop = min(start + block, n + 1)
         Gm = phasor[:, None] * C2
-        out[start:stop] = Ec[:stop - start] @ Gm.real - Es[:stop - start] @ Gm.imag
+        # contiguous copies of the real and imaginary parts: matmul copies a strided operand
+        # anyway (the same BLAS product, the same numbers), only slower
+        rows_k = stop - start
+        np.matmul(Ec[:rows_k], np.ascontiguousarray(Gm.real), out=out[start:stop])
+        out[start:stop] -= Es[:rows_k] @ np.ascontiguousarray(Gm.imag)
         phasor = phasor * step
         phasor /= np.abs(phasor)
     V, D = out[:, :m], out[:, m:]

@@ -60,7 +60,8 @@ class SimResult:
     stats
         Solver statistics summed over integrator calls (``nsteps``, ``nfevals``, ...).
     wall_s
-        Wall time of the integration [s] (building excluded).
+        Wall time of the integrator calls [s]: IDAS alone (building, argument and result
+        copies, message capture and output evaluation excluded).
     outputs
         The outputs held in ``out``, in model order (``None``: every output of the model;
         see :func:`simulate`'s ``outputs``).
@@ -125,18 +126,36 @@ def _c_stderr():
     except (AttributeError, OSError, ValueError):
         yield box
         return
-    with tempfile.TemporaryFile(mode="w+b") as tmp:
+    tmp = _capture_file()
+    sys.stderr.flush()
+    saved = os.dup(fd)
+    os.dup2(tmp.fileno(), fd)
+    try:
+        yield box
+    finally:
         sys.stderr.flush()
-        saved = os.dup(fd)
-        os.dup2(tmp.fileno(), fd)
-        try:
-            yield box
-        finally:
-            sys.stderr.flush()
-            os.dup2(saved, fd)
-            os.close(saved)
-            tmp.seek(0)
-            box["text"] = tmp.read().decode(errors="replace")
+        os.dup2(saved, fd)
+        os.close(saved)
+        tmp.seek(0)
+        box["text"] = tmp.read().decode(errors="replace")
+        tmp.seek(0)
+        tmp.truncate()
+
+
+_CAPTURE: dict = {}
+
+
+def _capture_file():
+    """This process's and thread's empty temporary file for :func:`_c_stderr` (one file reused
+    by every chunk instead of one created per chunk; a forked child, which would share the
+    parent's file offset, makes its own)."""
+    key = (os.getpid(), threading.get_ident())
+    tmp = _CAPTURE.get(key)
+    if tmp is None:
+        for k in [k for k in _CAPTURE if k[0] != key[0]]:
+            del _CAPTURE[k]             # a forked parent's files
+        tmp = _CAPTURE[key] = tempfile.TemporaryFile(mode="w+b")
+    return tmp
 
 
 def _time_reached(msg: str) -> float | None:
@@ -331,13 +350,18 @@ class _Buffered:
         for n, a in self.res.items():         # the outputs not bound are not computed
             self.buf.set_res(F.index_out(n), _memory(a))
         self.lock = threading.Lock()
+        self.last_s = 0.0       # wall time of the last call's integration (the trigger) [s]
 
     def __call__(self, **args) -> dict:
         with self.lock:
             for name, v in args.items():
                 a = self.args[name]
                 a[...] = np.reshape(np.asarray(v, float), a.shape, order="F")
-            self.trigger()
+            tic = _time.perf_counter()
+            try:
+                self.trigger()
+            finally:
+                self.last_s = _time.perf_counter() - tic
             return {k: v.copy() for k, v in self.res.items()}
 
     def stats(self) -> dict:
@@ -619,6 +643,7 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
     jit_opts = {k: opts[k] for k in ("jit", "compiler", "jit_options", "jit_cleanup") if k in opts}
     integrators: dict = {}
     numeric: list | None = None
+    p_t0 = np.empty(len(pv) + 1)        # the chunk's parameters and its start time
     for c in chunks(t, bounds, chunk_steps):
         j0, j1, grid = c.j0, c.j1, c.grid
         pc = with_window(pv, grid[0], grid[-1])
@@ -633,9 +658,10 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
         F = integrators.get(key)
         if F is None:
             F = integrators[key] = _buffered(chunk_integrator(dae, rel, u_mode, opts))
-        tic = _time.perf_counter()
         try:
-            res = call_chunk(F, dae, grid, t[-1], x0=X[j0], z0=Z[j0], p=np.r_[pc, grid[0]],
+            p_t0[:-1] = pc
+            p_t0[-1] = grid[0]
+            res = call_chunk(F, dae, grid, t[-1], x0=X[j0], z0=Z[j0], p=p_t0,
                              u=chunk_inputs(U, grid, j0, j1, u_mode))
         except SolverError as err:
             # the trajectory up to the last good output, for the caller's diagnosis
@@ -644,7 +670,7 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
             err.partial = SimResult(t=t[:k + 1], x=X[:k + 1], z=Z[:k + 1], out=out[:k + 1],
                                     p=pc, dae=dae, stats=stats, wall_s=wall, outputs=kept)
             raise
-        wall += _time.perf_counter() - tic
+        wall += F.last_s            # the IDAS call alone (no argument copies, no capture)
         st = F.stats()
         if numeric is None:          # the numeric statistics (the same keys at every chunk)
             numeric = [k for k, v in st.items() if isinstance(v, (int, float)) and not isinstance(v, bool)]

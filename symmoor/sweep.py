@@ -764,7 +764,8 @@ class _Feeder:
                 self._submit(job)
         while self.in_flight:
             finished, _ = wait(list(self.in_flight), return_when=FIRST_COMPLETED)
-            for fut in finished:
+            # in submission order (a set's order varies from one process to the next)
+            for fut in [f for f in self.in_flight if f in finished]:
                 job = self.in_flight.pop(fut)
                 nxt = self._next(tables_key(job))
                 if nxt is not None:

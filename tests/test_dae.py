@@ -428,3 +428,40 @@ def test_simulate_evaluates_only_the_outputs_asked_for():
         part["o.a"]
     with pytest.raises(ValueError, match=r"outputs: 'o\.nope' is not an output of model"):
         simulate(dae, t, outputs=["o.nope"])
+
+
+def test_sundials_message_capture_holds_each_call_alone_and_a_forked_child_its_own(monkeypatch):
+    """simulate reuses one temporary file per process and thread to capture what IDAS writes
+    to file descriptor 2: a call returns only its own text, and a forked pool worker (which
+    would share the parent's file offset) makes its own file."""
+    import os
+    import sys
+
+    from symmoor.simulate import _c_stderr, _capture_file
+
+    monkeypatch.setattr(sys, "stderr", sys.__stderr__)     # a real descriptor 2
+    with _c_stderr() as a:
+        os.write(2, b"At t = 12.5, mxstep steps taken before reaching tout.\n")
+    with _c_stderr() as b:
+        os.write(2, b"second\n")
+    with _c_stderr() as c:
+        pass
+    assert a["text"] == "At t = 12.5, mxstep steps taken before reaching tout.\n"
+    assert b["text"] == "second\n" and c["text"] == ""
+    parent = _capture_file()
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:                                            # the child: report and leave
+        try:
+            with _c_stderr() as d:
+                os.write(2, b"child\n")
+            ok = _capture_file() is not parent and d["text"] == "child\n"
+            os.write(w, b"1" if ok else b"0")
+        finally:
+            os._exit(0)
+    os.close(w)
+    got = os.read(r, 1)
+    os.waitpid(pid, 0)
+    os.close(r)
+    assert got == b"1"
+    assert _capture_file() is parent

@@ -406,3 +406,14 @@ intact = {mean = 1.5, dynamic = 2.2}
     f_ = sw.design["factors"]
     assert f_["standard"] == "DNV-OS-E301 CC2" and f_["intact"] == {"mean": 1.5, "dynamic": 2.2}
     assert f_["damaged"] == {"mean": 1.0, "dynamic": 1.25}
+
+
+def test_runs_csv_rows_follow_the_submission_order_on_an_inline_executor(tmp_path):
+    # jobs that fail at once (a line the case does not have), distinct seeds: each its own
+    # table group, so the submission order is the jobs' order; the rows must keep it (they
+    # were once written in the order of a set of futures, which varies between processes)
+    jobs = [replace(j, id=f"bad{j.seed}", breaks=("12@0",))
+            for j in make_jobs(None, seeds=range(1, 13), **SHORT)]
+    recs = run_sweep(jobs, Inline(), out=tmp_path)
+    assert [r["id"] for r in recs] == [j.id for j in jobs]
+    assert [r["id"] for r in _rows(tmp_path / "runs.csv")] == [j.id for j in jobs]
