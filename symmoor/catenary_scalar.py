@@ -339,7 +339,9 @@ class Line:
                 out.append(("conn", i, self.ha + z - t * x))
         return out
 
-    def _fwd_hanging_anchor(self, H, VB, Vt, VA, pieces, flags):
+    def _fwd_hanging_anchor(self, H, VB, Vt, VA, pieces, flags, _plain=False):
+        if self.lift and not _plain:             # buoyant elements: arches on the U's contact
+            return fwd_u_lift(self, H, VB, Vt, VA, pieces, flags)
         n, L = self.n, self.L
         cross = self._crossings(H, Vt)
         low = min(cross, key=lambda c: c[2]) if cross else None
@@ -981,7 +983,7 @@ def _susp_solution(line: Line, X, Z, guess=None):
     rests = any(p[0] == "clump" and p[2] > 0.0 for p in pieces)      # a clump alone on the seabed
     kind = "suspended" if grounded == 0.0 and not rests else ("U-shape" if line.ha > 0.0 else "touchdown")
     if line.arches or line.tents:
-        kind = branch_name(line, "touchdown")
+        kind = branch_name(line, "U-shape" if line.ha > 0.0 else "touchdown")
     if kind == "touchdown" and any(p[0] == "pile" for p in pieces):
         kind = "touchdown, piled at the anchor"
     elif kind == "touchdown" and HA == 0.0 and VA == 0.0:
@@ -997,8 +999,9 @@ def _no_equilibrium(line: Line, it):
         why.append(f"on this {line.slope_deg:g} deg seabed with friction {line.cbe:g} < tan(slope) a slack "
                    "part of the line would slide, which is not covered")
     if line.lift and line.ha > 0.0:
-        why.append("a buoy or buoyant segment resting on, or lifting an arch off, the seabed contact of a "
-                   "line with a raised anchor (U-shape) is not covered")
+        why.append("with a raised anchor (U-shape) the solver covers arches lifted by a buoy or buoyant "
+                   "segment off the seabed contact, not a buoyant element in the anchor's hanging part "
+                   "or this configuration")
     elif line.lift:
         why.append("with a buoy or buoyant segment the solver covers arches between contact stretches and "
                    "vertical tents of slack lines, not this configuration")
@@ -1467,10 +1470,12 @@ def _lift_off(line, s_hi):
     return 0.0, 0.0, N, w_hi
 
 
-def _arch(line, s_hi, T0, gT0, s_top, g_top, flags, want_pieces=False):
+def _arch(line, s_hi, T0, gT0, s_top, g_top, flags, want_pieces=False, to_anchor=False):
     """Seabed run from ``s_top`` (tension ``T0``) down to ``s_hi``, then the arch to its
-    lift-off. Gradients over (H, V_B, s_hi). Returns a dict, or ``None`` (no arch)."""
-    lo = _lift_off(line, s_hi)
+    lift-off (``to_anchor``: the piece hangs from a raised anchor, ``rise`` then measured from
+    the seabed under the anchor). Gradients over (H, V_B, s_hi). Returns a dict, or ``None``
+    (no arch)."""
+    lo = _to_anchor(line, s_hi) if to_anchor else _lift_off(line, s_hi)
     if lo is None:
         return None
     s_lo, ds_lo, N0, dN0 = lo
@@ -1493,21 +1498,40 @@ def _arch(line, s_hi, T0, gT0, s_top, g_top, flags, want_pieces=False):
     ap = [] if want_pieces else None
     x, gx, z, gz = line._susp(Ha, gHa, items, ap)
     return dict(s_lo=s_lo, gs_lo=gs_lo, D=D, gD=gD, T=T1, gT=gT1, x=x, gx=gx, z=z, gz=gz,
-                rise=z - t * x, grise=[c - t * b for b, c in zip(gx, gz)], clipped=N0 < 0.0,
+                rise=z - t * x + (line.ha if to_anchor else 0.0), grise=[c - t * b for b, c in zip(gx, gz)],
+                clipped=N0 < 0.0 or to_anchor,
                 VA=V0, gVA=gV0, Ha=Ha, gHa=gHa, bed_pieces=bp, arch_pieces=ap)
 
 
-def _solve_arch(line, core_top, T0, gT0, s_top, g_top, flags, want_pieces):
+def _to_anchor(line, s_hi):
+    """``_lift_off`` for a piece hanging from a raised anchor to ``s_hi``: ``(0, 0, N0, w(s_hi))``
+    with ``N0`` the net weight of ``[0, s_hi]``."""
+    S = _prefix(line)
+    jh = next(j for j in range(line.n) if S[j] < s_hi <= S[j + 1]) if s_hi > 0.0 else 0
+    N0 = sum(line.w[j] * L for j, L, _, _ in _range(line, 0.0, [], s_hi, []))
+    N0 += sum(line.P[j - 1] for j in range(1, jh + 1))
+    return 0.0, 0.0, N0, line.w[jh]
+
+
+def _arch_d_ha(line, r):
+    """``Line.d_ha`` of a walk ending in a piece hung from the raised anchor (``r`` from
+    :func:`_solve_arch` with ``to_anchor``): at fixed fairlead tensions the anchor height moves
+    only that piece's end, ``ds_hi / dh_a = -1 / rise_s``."""
+    d = r["d_rise"]
+    return (-(d["gx"] + line.ca * d["gD"]), -(d["gz"] + line.sa * d["gD"]), -d["gHa"], -d["gVA"])
+
+
+def _solve_arch(line, core_top, T0, gT0, s_top, g_top, flags, want_pieces, to_anchor=False):
     """1-D bracketed Newton for the arch's fairlead-side end in ``[core_top, s_top]``; returns
     the arch with gradients reduced to (H, V_B) by implicit differentiation."""
     lo, hi = core_top, s_top
-    r = _arch(line, hi, T0, gT0, s_top, g_top, flags)
+    r = _arch(line, hi, T0, gT0, s_top, g_top, flags, to_anchor=to_anchor)
     if r is not None and r["rise"] > 0.0:
         raise NotCovered("the arch would reach past the touchdown (the line would not rest on the "
                              "seabed between them)")
     s = 0.5 * (lo + hi)
     for _ in range(200):
-        r = _arch(line, s, T0, gT0, s_top, g_top, flags)
+        r = _arch(line, s, T0, gT0, s_top, g_top, flags, to_anchor=to_anchor)
         if r is None:
             hi = s
             s = 0.5 * (lo + hi)
@@ -1528,12 +1552,13 @@ def _solve_arch(line, core_top, T0, gT0, s_top, g_top, flags, want_pieces):
         if hi - lo <= 1e-15 * line.Lt:
             break
         s = sn if lo < sn < hi else 0.5 * (lo + hi)
-    r = _arch(line, s, T0, gT0, s_top, g_top, flags, want_pieces)
+    r = _arch(line, s, T0, gT0, s_top, g_top, flags, want_pieces, to_anchor)
     if r is None or r["rise"] == math.inf:
         raise NotCovered("no arch over the buoyant element")        # pragma: no cover
     m = len(gT0)
     c = r["grise"][m]
     ds = [-r["grise"][i] / c for i in range(m)]
+    r["d_rise"] = {key: r[key][m] / c for key in ("gD", "gx", "gz", "gVA", "gHa")}
 
     def red(g):
         return [g[i] + g[m] * ds[i] for i in range(m)]
@@ -1659,6 +1684,24 @@ def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
     HA = VA = None
     while True:
         core = _first_buoyant(line, s_top)
+        if core is None and line.ha > 0.0:       # U-shape: lift-off to the raised anchor's hang
+            u = _u_hang(line, T, gT, s_top, g_top, flags, want)
+            if u is None:
+                raise NotCovered("the raised anchor's hanging part of a U-shaped line would reach "
+                                 "past its seabed contact (no contact left)")
+            D += u["D"]
+            gD = [a + b for a, b in zip(gD, u["gD"])]
+            x += u["x"]
+            z += u["z"]
+            gx = [a + b for a, b in zip(gx, u["gx"])]
+            gz = [a + b for a, b in zip(gz, u["gz"])]
+            HA, VA, gHA, gVA = u["HA"], u["VA"], u["gHA"], u["gVA"]
+            dh = u["d_ha"]
+            line.d_ha = (dh[1] + ca * dh[0], dh[2] + sa * dh[0], dh[3], dh[4])
+            if want:
+                blocks.append(u["bed_pieces"])
+                blocks.append(u["hang_pieces"])
+            break
         if core is None:
             bp = [] if want else None
             rng = _range(line, 0.0, [0.0] * m, s_top, g_top)
@@ -1680,6 +1723,11 @@ def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
             tents = sum(1 for b in bl if b and b[0][0] == "vert") if want else 1
             break
         r = _solve_arch(line, core, T, gT, s_top, g_top, flags, want)
+        if line.ha > 0.0 and (r["clipped"] or (_first_buoyant(line, r["s_lo"]) is None and _u_hang(
+                line, r["T"], r["gT"], r["s_lo"], r["gs_lo"], set(), False) is None)):
+            # the raised anchor's hang reaches the arch: one suspended piece from the anchor
+            r = _solve_arch(line, core, T, gT, s_top, g_top, flags, want, to_anchor=True)
+            line.d_ha = _arch_d_ha(line, r)
         arches += 1
         D += r["D"]
         gD = [a + b for a, b in zip(gD, r["gD"])]
@@ -1868,3 +1916,112 @@ def slack_lying(line, sA, sB, Dfeet):
         pieces.extend(tp)
         s = b
     return lying, pieces, tents[0][3] if tents else 0.0
+
+
+def fwd_u_lift(line, H, VB, Vt, VA, pieces, flags):
+    """``Line.fwd`` for a line with a buoyant element and a raised anchor (U-shape): the plain
+    U-shape (one contact) where it holds, else the touchdown seen from the fairlead and the
+    seabed marched toward the anchor, lifting an arch around each buoyant element, down to the
+    lift-off of the anchor's hanging part."""
+    line.arches = line.tents = 0
+    line.arch_clipped = False
+    pl: list = []
+    fl: set = set()
+    err = None
+    try:
+        out = line._fwd_hanging_anchor(H, VB, Vt, VA, pl, fl, _plain=True)
+        if not fl and _clearance(line, pl) + line.ha >= -1e-12 * line.Lt:
+            if pieces is not None:
+                pieces.extend(pl)
+            return out
+    except NotCovered as e:
+        err, out = e, None
+    td = _touchdown_from_fairlead(line, H, Vt)
+    if td is None:
+        if out is None:
+            raise err
+        if pieces is not None:
+            pieces.extend(pl)
+        flags |= fl
+        return out
+    return _walk(line, H, VB, Vt, td, pieces, flags)
+
+
+def _u_hang(line, T, gT, s_top, g_top, flags, want):
+    """Lift-off of the raised anchor's hanging part below a seabed run starting at arc ``s_top``
+    (tension ``T``, no buoyant element below): bracketed Newton on the weight ``u`` of the hang
+    (as in ``Line._u_shape``), gradients reduced to the caller's unknowns by implicit
+    differentiation; ``d_ha`` the derivatives of (D, x, z, HA, VA) w.r.t. the anchor height."""
+    S = _prefix(line)
+    w, P, L, ca, sa, t = line.w, line.P, line.L, line.ca, line.sa, line.t
+    jt = next(j for j in range(line.n) if S[j] < s_top <= S[j + 1]) if s_top > 0.0 else 0
+    for j in range(jt + 1):
+        if w[j] <= 0.0:
+            raise NotCovered(f"segment {j + 1} (w <= 0) between the anchor and the seabed contact")
+    umax = sum(w[j] * L[j] + P[j] for j in range(jt)) + w[jt] * (s_top - S[jt])
+    m = len(gT)
+    e_u = [0.0] * m + [1.0]
+    z0 = [0.0] * (m + 1)
+
+    def at(u, pieces):
+        rem, conn, part = u, None, 0.0
+        for j in range(jt + 1):
+            top = min(S[j + 1], s_top)
+            wl = w[j] * (top - S[j])
+            if rem <= wl or j == jt:
+                s_a, ds = S[j] + min(rem / w[j], top - S[j]), 1.0 / w[j]
+                break
+            rem -= wl
+            if rem <= P[j]:
+                s_a, ds, conn, part = S[j + 1], 0.0, j, rem
+                break
+            rem -= P[j]
+        bp = [] if pieces else None
+        D, gD, Tlo, gTlo = line._bed(T, list(gT) + [0.0], _bed_items(
+            line, _range(line, s_a, [0.0] * m + [ds], s_top, list(g_top) + [0.0])), flags, bp)
+        if conn is not None:
+            Tlo = Tlo - (P[conn] - part) * sa
+            gTlo = gTlo[:m] + [gTlo[m] + sa]
+        if Tlo <= 0.0:
+            raise NotCovered("the tension on the seabed falls to zero inside a U-shaped line on a "
+                             "frictionless slope (the line would slide)")
+        HA = Tlo * ca
+        gHA = [ca * g for g in gTlo]
+        VA = HA * t - u
+        gVA = [t * g - c for g, c in zip(gHA, e_u)]
+        hp = [] if pieces else None
+        items = _susp_items(line, _range(line, 0.0, z0, s_a, [0.0] * m + [ds]), VA, gVA)
+        xa, gxa, za, gza = line._susp(HA, gHA, items, hp)
+        r = dict(D=D, gD=gD, x=xa, gx=gxa, z=za, gz=gza, HA=HA, gHA=gHA, VA=VA, gVA=gVA,
+                 rho=t * xa - za, grho=[t * a - b for a, b in zip(gxa, gza)])
+        if pieces:
+            r["hang_pieces"] = hp
+            r["bed_pieces"] = ([("clump", conn, P[conn] - part)] if conn is not None else []) + bp[::-1]
+        return r
+    ha = line.ha
+    if at(umax, False)["rho"] < ha:
+        return None                 # the hang would reach into the arch above (caller decides)
+    lo, hi = 0.0, umax
+    u = 0.5 * umax
+    for _ in range(200):
+        r = at(u, False)
+        f = r["rho"] - ha
+        if abs(f) <= 1e-13 * (line.Lt + ha):
+            break
+        if f > 0.0:
+            hi = u
+        else:
+            lo = u
+        du = r["grho"][m]
+        un = u - f / du if du > 0.0 else -1.0
+        if hi - lo <= 1e-15 * umax:
+            break
+        u = un if lo < un < hi else 0.5 * (lo + hi)
+    r = at(u, want)
+    c = r["grho"][m]
+    dd = [-r["grho"][i] / c for i in range(m)]
+    r["d_ha"] = tuple(r[k][m] / c for k in ("gD", "gx", "gz", "gHA", "gVA"))
+    for k in ("gD", "gx", "gz", "gHA", "gVA"):
+        g = r[k]
+        r[k] = [g[i] + g[m] * dd[i] for i in range(m)]
+    return r

@@ -228,8 +228,6 @@ def test_arch_from_the_anchor_lifts_it():
 @pytest.mark.parametrize("segs, X, Z, kw, why", [
     # d) slack U on a frictionless slope: the lying part would slide
     ([ch(600.0)], 200.0, 50.0, dict(anchor_height=50.0, seabed_slope_deg=5.0), "slide"),
-    # a buoy on the seabed of a U-shaped line (raised anchor)
-    ([ch(300.0), PointBody(-50e3), ch(500.0)], 700.0, 60.0, dict(anchor_height=20.0), "raised anchor"),
     # a slack line whose buoy would reach into the fairlead's vertical hang (a fold in the water)
     ([ch(400.0), PointBody(-50e3), ch(60.0)], 300.0, 50.0, {}, "vertical fold"),
     # an arch that would leave the seabed at a clump weight

@@ -433,19 +433,39 @@ def _implied_lifted(case, r):
     if r.branch.startswith("seabed"):
         cur, T, x, z = Lt, math.hypot(H, V), 0.0, 0.0
     else:                                           # hang from the fairlead to the tangent point
-        cur, VV = Lt, V
+        cands, VV = [], V                           # (V = H tan a; the one on the seabed, below)
         for j in range(len(L) - 1, -1, -1):
             g = VV - H * t
-            if w[j] > 0.0 and g <= w[j] * L[j]:
-                cur = ln.S[j + 1] - g / w[j]
-                break
+            if w[j] > 0.0 and (0.0 <= g or not ha) and g <= w[j] * L[j]:
+                cands.append(ln.S[j + 1] - g / w[j])
+                if not ha:
+                    break
             VV -= w[j] * L[j] + (P[j - 1] if j else 0.0)
+        hB = Z + ha - X * t                         # the fairlead's height above the seabed
+
+        def off(c):
+            xc, zc = ln.suspended(H, H * t, c, Lt, t)
+            return abs(zc - t * xc - hB)
+        cur = min(cands, key=off) if cands else Lt
         x, z = ln.suspended(H, H * t, cur, Lt, t)
         T = H / ca
     grounded = 0.0
     D = 0.0
     while True:
         core = ln.buoyant_top(cur)
+        def hang(s, T=T, cur=cur):
+            # the raised anchor hangs to s: height of the anchor above the seabed there - h_a
+            Ha = ln.bed(T, s, cur, rate)[1] * ca
+            xh, zh = ln.suspended(Ha, Ha * t - ln.net(0.0, s), 0.0, s, t)
+            return t * xh - zh - ha, Ha, xh, zh
+        if core is None and ha > 0.0:             # U-shape: the raised anchor hangs to a lift-off
+            s_a = brentq(lambda s: hang(s)[0], 1e-9 * Lt, cur, xtol=1e-14 * Lt)
+            d = ln.bed(T, s_a, cur, rate)[0]
+            _, Ha, xh, zh = hang(s_a)
+            D += d
+            grounded += cur - s_a
+            return (X - x - xh - D * ca, Z - z - zh - D * sa, Ha, Ha * t - ln.net(0.0, s_a),
+                    grounded)
         if core is None:
             d, T = ln.bed(T, 0.0, cur, rate)
             D += d
@@ -480,9 +500,24 @@ def _implied_lifted(case, r):
             Ha = Th * ca
             xa, za = ln.suspended(Ha, Ha * t - lo[1], lo[0], s, t)
             return za - t * xa
-        s_hi = brentq(rise, core + 1e-9 * Lt, cur, xtol=1e-14 * Lt)
-        d, Th = ln.bed(T, s_hi, cur, rate)
-        s_lo, N0 = ln.lift_off(s_hi)
+        try:
+            s_hi = brentq(rise, core + 1e-9 * Lt, cur, xtol=1e-14 * Lt)
+            d, Th = ln.bed(T, s_hi, cur, rate)
+            s_lo, N0 = ln.lift_off(s_hi)
+            merged = ha > 0.0 and (N0 < 0.0 or (ln.buoyant_top(s_lo) is None and
+                                                hang(s_lo, Th, s_lo)[0] < 0.0))
+        except ValueError:
+            merged = ha > 0.0
+            if not merged:
+                raise
+        if merged:          # the raised anchor's hang takes in the arch: one piece from the anchor
+            s_hi = brentq(lambda s: hang(s)[0], core + 1e-9 * Lt, cur, xtol=1e-14 * Lt)
+            d = ln.bed(T, s_hi, cur, rate)[0]
+            _, Ha, xh, zh = hang(s_hi)
+            D += d
+            grounded += cur - s_hi
+            return (X - x - xh - D * ca, Z - z - zh - D * sa, Ha, Ha * t - ln.net(0.0, s_hi),
+                    grounded)
         Ha = Th * ca
         xa, za = ln.suspended(Ha, Ha * t - N0, s_lo, s_hi, t)
         D += d
@@ -494,23 +529,24 @@ def _implied_lifted(case, r):
         cur, T = s_lo, Th
 
 
-def test_random_sweep_lifted_lines():
-    rng = np.random.default_rng(20261215)
-    cases = _lift_cases(rng, 800)
+def _lifted_sweep(cases, title):
+    """Solve every case; closure by the test's own walk. Returns the branch counts (asserts zero
+    failures and the closure)."""
     counts = collections.Counter()
     worst = worstA = worstG = 0.0
     failures = []
     for case in cases:
         L, w, EA, P, cb, ha, slope, X, Z = case
         try:
-            r = solve_line(_items(L, w, EA, P), X, Z, cb, seabed_slope_deg=slope, n_points=2)
+            r = solve_line(_items(L, w, EA, P), X, Z, cb, anchor_height=ha, seabed_slope_deg=slope, n_points=2)
         except CatenaryError as err:
             failures.append((case, str(err)))
             continue
         counts[r.branch] += 1
         Lt = sum(L)
         T = math.hypot(r.H_fairlead, r.V_fairlead) + sum(abs(a * b) for a, b in zip(w, L)) + 1.0
-        if "arch" in r.branch or (r.branch.endswith("tent") and not r.branch.startswith("slack")):
+        if "arch" in r.branch or (r.branch.endswith("tent") and not r.branch.startswith("slack")) \
+                or r.branch == "U-shape":
             dX, dZ, HA, VA, g = _implied_lifted(case, r)
             worstG = max(worstG, abs(g - r.grounded_length) / Lt)
         else:
@@ -518,14 +554,58 @@ def test_random_sweep_lifted_lines():
         worst = max(worst, math.hypot(dX, dZ) / Lt)
         worstA = max(worstA, math.hypot(HA - r.H_anchor, VA - r.V_anchor) / T)
         assert np.all(np.isfinite(r.stiffness))
-    print("\nlifted lines, branch counts:")
+    print(f"\n{title}, branch counts:")
     for k, v in sorted(counts.items()):
         print(f"  {k:36s} {v}")
     print(f"largest closure error {worst:.2e} of the line length; anchor force {worstA:.2e} of T; "
           f"grounded length {worstG:.2e}")
     assert not failures, f"{len(failures)} failures, first: {failures[0]}"
     assert worst < CLOSE and worstA < CLOSE and worstG < CLOSE
+    return counts
+
+
+def test_random_sweep_lifted_lines():
+    counts = _lifted_sweep(_lift_cases(np.random.default_rng(20261215), 800), "lifted lines")
     for b in ("touchdown, lifted arch", "touchdown, arch from the anchor", "slack, lifted tent",
               "slack, tent from the anchor", "touchdown, lifted tent", "seabed, lifted arch",
               "seabed, arch from the anchor"):
         assert counts[b] >= 5, b
+
+
+def _u_arch_cases(rng, n):
+    """Raised anchor (U-shape) with a buoy or a buoyant segment on the seabed contact: lazy waves
+    and chain / buoy / chain, the anchor 2-10 % of the length above a flat or +-2 deg seabed
+    (no friction with the anchor raised), spans from 85 % (sloped: 93 %) of the reach to taut."""
+    out = []
+    for k in range(n):
+        Lt = rng.uniform(300.0, 2000.0)
+        wc = rng.uniform(300.0, 3000.0)
+        EAc = rng.uniform(5e8, 2e9)
+        f1 = rng.uniform(0.3, 0.5)
+        if k % 2 == 0:                                    # lazy wave
+            fb = rng.uniform(0.05, 0.15)
+            L = [f1 * Lt, fb * Lt, (1.0 - f1 - fb) * Lt]
+            w = [wc, -rng.uniform(0.3, 1.0) * wc, wc * rng.uniform(0.7, 1.3)]
+            EA = [EAc, rng.uniform(1e8, 5e8), EAc]
+            P = [0.0, 0.0]
+        else:                                             # chain / buoy / chain
+            L = [f1 * Lt, (1.0 - f1) * Lt]
+            w = [wc, wc * rng.uniform(0.7, 1.3)]
+            EA = [EAc, EAc]
+            P = [-rng.uniform(0.05, 0.2) * wc * Lt]
+        slope = rng.uniform(-2.0, 2.0) if rng.random() < 0.5 else 0.0
+        ha = rng.uniform(0.02, 0.1) * Lt
+        lift = -(P[0] if P[0] else w[1] * L[1])
+        room = max(L[-1] - lift / w[-1], 0.05 * L[-1])
+        hB = rng.uniform(0.05, 0.5) * room
+        # (on a frictionless slope a slacker U slides: no equilibrium of the model, not sampled)
+        X = rng.uniform(0.93 if slope else 0.85, 1.0) * math.sqrt(max(Lt * Lt - (hB - ha) ** 2, 0.0))
+        Z = hB - ha + X * math.tan(math.radians(slope))
+        out.append((L, w, EA, P, 0.0, ha, slope, X, Z))
+    return out
+
+
+def test_random_sweep_u_arches():
+    counts = _lifted_sweep(_u_arch_cases(np.random.default_rng(20261216), 300),
+                           "U-shapes with a buoyant element")
+    assert counts["U-shape, lifted arch"] >= 100 and counts["U-shape, arch from the anchor"] >= 3
