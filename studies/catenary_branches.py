@@ -67,6 +67,10 @@ ARCH_CASES = [
      {"cb": 0.5}),
     ("fairlead on the seabed, buoy arch", [seg(400, CH), PointBody(-1e5), seg(400, CH)], 750, 0, {}),
     ("buoyant line between two seabed points", [seg(300, {"w": -10.0, "EA": 1e9})], 200, 0, {}),
+    ("anchor 30 m up: lazy wave arch on the U", [seg(300, CH), seg(100, BUOYANT), seg(400, CH)], 650, 70,
+     {"anchor_height": 30.0}),
+    ("anchor 40 m up: hung over the buoy", [seg(150, CH), PointBody(-1e5), seg(500, CH)], 630, 20,
+     {"anchor_height": 40.0}),
 ]
 
 
