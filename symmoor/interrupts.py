@@ -61,7 +61,7 @@ def pending() -> int | None:
     """The signal received since :func:`install` (or seen by the JIT compiler), or ``None``."""
     if _PENDING:
         return _PENDING[-1]
-    if _JIT_DIR and (_JIT_DIR[0] / "INTERRUPTED").exists():
+    if _JIT_DIR and os.path.exists(os.path.join(_JIT_DIR[0], "INTERRUPTED")):   # per chunk: no Path
         return signal.SIGINT
     return None
 
