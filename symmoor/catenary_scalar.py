@@ -1436,9 +1436,12 @@ def _first_buoyant(line, s):
 
 
 def _lift_off(line, s_hi):
-    """Anchor-side end of an arch ending at ``s_hi``: ``(s_lo, ds_lo/ds_hi, N0, dN0/ds_hi)``
+    """Anchor-side end of an arch ending at ``s_hi``: ``(s_lo, ds_lo/ds_hi, N0, dN0/ds_hi, rest)``
     with ``N0`` the net weight of ``[0, s_hi]`` when the arch reaches the anchor (``s_lo = 0``,
-    else ``N0 = 0``); ``None`` if the net weight never falls below zero (no arch)."""
+    else ``N0 = 0``); ``None`` if the net weight never falls below zero (no arch). An arch that
+    leaves the seabed at a clump weight (connection ``c``) carries part of it: then ``N0`` is the
+    net weight of ``[s_lo, s_hi]`` without the clump (< 0, the arch carries ``-N0``) and
+    ``rest = (c, P_c + N0)`` its part resting on the seabed, else ``rest = None``."""
     S = _prefix(line)
     w, P = line.w, line.P
     jh = next(j for j in range(line.n) if S[j] < s_hi <= S[j + 1]) if s_hi > 0.0 else 0
@@ -1452,22 +1455,21 @@ def _lift_off(line, s_hi):
         if Nb < 0.0:
             seen = True
         if seen and N < 0.0 <= Nb and w[j] > 0.0:
-            return top + N / w[j], w_hi / w[j], 0.0, 0.0
+            return top + N / w[j], w_hi / w[j], 0.0, 0.0, None
         N = Nb
         if j:
             Na = N + P[j - 1]
             if Na < 0.0:
                 seen = True
-            elif seen and N < 0.0:
-                raise NotCovered(f"the arch lifted by a buoyant element would leave the seabed at the "
-                                     f"clump weight at connection {j} (a lift-off at a clump is not covered)")
+            elif seen and N < 0.0:             # leaves the seabed at the clump, carrying -N of it
+                return S[j], 0.0, N, w_hi, (j - 1, Na)
             N = Na
         top = S[j]
     if not seen:
         return None
     if N >= 0.0:
         return None                  # pragma: no cover (returned inside the loop)
-    return 0.0, 0.0, N, w_hi
+    return 0.0, 0.0, N, w_hi, None
 
 
 def _arch(line, s_hi, T0, gT0, s_top, g_top, flags, want_pieces=False, to_anchor=False):
@@ -1478,7 +1480,7 @@ def _arch(line, s_hi, T0, gT0, s_top, g_top, flags, want_pieces=False, to_anchor
     lo = _to_anchor(line, s_hi) if to_anchor else _lift_off(line, s_hi)
     if lo is None:
         return None
-    s_lo, ds_lo, N0, dN0 = lo
+    s_lo, ds_lo, N0, dN0, rest = lo
     ca, t = line.ca, line.t
     m = len(gT0)
     g_hi = [0.0] * m + [1.0]
@@ -1497,9 +1499,15 @@ def _arch(line, s_hi, T0, gT0, s_top, g_top, flags, want_pieces=False, to_anchor
     items = _susp_items(line, arch_rng, V0, gV0)
     ap = [] if want_pieces else None
     x, gx, z, gz = line._susp(Ha, gHa, items, ap)
+    T_lo, gT_lo = T1, gT1
+    if rest is not None:             # the clump's resting part loads the seabed below the arch
+        k = line.sa + line.cbe * ca
+        T_lo = T1 - rest[1] * k
+        gT_lo = [a - (k * dN0 if i == m else 0.0) for i, a in enumerate(gT1)]
     return dict(s_lo=s_lo, gs_lo=gs_lo, D=D, gD=gD, T=T1, gT=gT1, x=x, gx=gx, z=z, gz=gz,
+                T_lo=T_lo, gT_lo=gT_lo, rest=rest,
                 rise=z - t * x + (line.ha if to_anchor else 0.0), grise=[c - t * b for b, c in zip(gx, gz)],
-                clipped=N0 < 0.0 or to_anchor,
+                clipped=(N0 < 0.0 and rest is None) or to_anchor,
                 VA=V0, gVA=gV0, Ha=Ha, gHa=gHa, bed_pieces=bp, arch_pieces=ap)
 
 
@@ -1510,7 +1518,7 @@ def _to_anchor(line, s_hi):
     jh = next(j for j in range(line.n) if S[j] < s_hi <= S[j + 1]) if s_hi > 0.0 else 0
     N0 = sum(line.w[j] * L for j, L, _, _ in _range(line, 0.0, [], s_hi, []))
     N0 += sum(line.P[j - 1] for j in range(1, jh + 1))
-    return 0.0, 0.0, N0, line.w[jh]
+    return 0.0, 0.0, N0, line.w[jh], None
 
 
 def _arch_d_ha(line, r):
@@ -1562,7 +1570,7 @@ def _solve_arch(line, core_top, T0, gT0, s_top, g_top, flags, want_pieces, to_an
 
     def red(g):
         return [g[i] + g[m] * ds[i] for i in range(m)]
-    for key in ("gs_lo", "gD", "gT", "gx", "gz", "gVA", "gHa"):
+    for key in ("gs_lo", "gD", "gT", "gx", "gz", "gVA", "gHa", "gT_lo"):
         r[key] = red(r[key])
     r["s_hi"] = s
     return r
@@ -1723,8 +1731,13 @@ def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
             tents = sum(1 for b in bl if b and b[0][0] == "vert") if want else 1
             break
         r = _solve_arch(line, core, T, gT, s_top, g_top, flags, want)
+        if r["rest"] is not None and r["T_lo"] <= 0.0 and line.held and line.ha == 0.0:
+            r["T_lo"], r["gT_lo"] = 0.0, [0.0] * m      # friction holds the rest with zero tension
+        elif r["rest"] is not None and r["T_lo"] <= 0.0:
+            raise NotCovered(f"the clump weight at connection {r['rest'][0] + 1}, where an arch leaves the "
+                             "seabed, would take all the seabed tension below it (not covered)")
         if line.ha > 0.0 and (r["clipped"] or (_first_buoyant(line, r["s_lo"]) is None and _u_hang(
-                line, r["T"], r["gT"], r["s_lo"], r["gs_lo"], set(), False) is None)):
+                line, r["T_lo"], r["gT_lo"], r["s_lo"], r["gs_lo"], set(), False) is None)):
             # the raised anchor's hang reaches the arch: one suspended piece from the anchor
             r = _solve_arch(line, core, T, gT, s_top, g_top, flags, want, to_anchor=True)
             line.d_ha = _arch_d_ha(line, r)
@@ -1738,10 +1751,12 @@ def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
         if want:
             blocks.append(r["bed_pieces"][::-1])
             blocks.append(r["arch_pieces"])
+            if r["rest"] is not None:
+                blocks.append([("clump", r["rest"][0], r["rest"][1])])
         if r["clipped"]:
             HA, VA, gHA, gVA = r["Ha"], r["VA"], r["gHa"], r["gVA"]
             break
-        T, gT = r["T"], r["gT"]
+        T, gT = r["T_lo"], r["gT_lo"]
         s_top, g_top = r["s_lo"], r["gs_lo"]
     line.arches, line.tents = arches, tents
     line.arch_clipped = arches > 0 and not tents and r["clipped"]
@@ -1855,8 +1870,8 @@ def slack_tents(line, sA, sB):
         lo, hi = core, top
         zhi = None
         lo_hi = _lift_off(line, hi)
-        if lo_hi is not None and lo_hi[2] >= 0.0:
-            zhi = _vert_range(line, lo_hi[0], hi)[0]
+        if lo_hi is not None and (lo_hi[2] >= 0.0 or lo_hi[4] is not None):
+            zhi = _vert_range(line, lo_hi[0], hi, -lo_hi[2])[0]
         if zhi is not None and zhi > 0.0:
             raise NotCovered("a buoy or buoyant segment of a slack line (H = 0) would reach into the "
                                  "fairlead's vertical hang and fold it (a vertical fold in the water "
@@ -1867,7 +1882,7 @@ def slack_tents(line, sA, sB):
             if r is None:
                 hi = s
                 continue
-            if r[2] < 0.0 and sA > 0.0:
+            if r[2] < 0.0 and r[4] is None and sA > 0.0:
                 lo = s
                 continue
             z = _vert_range(line, r[0], s, -r[2])[0]
@@ -1879,7 +1894,7 @@ def slack_tents(line, sA, sB):
                 break
         s = 0.5 * (lo + hi)
         r = _lift_off(line, s)
-        s_lo = r[0] if r is not None and (r[2] >= 0.0 or sA == 0.0) else -1.0
+        s_lo = r[0] if r is not None and (r[2] >= 0.0 or r[4] is not None or sA == 0.0) else -1.0
         z, zmin, pcs = _vert_range(line, s_lo, s, -r[2]) if s_lo >= sA else (math.inf, 0.0, [])
         if s_lo < sA or abs(z) > 1e-9 * line.Lt:
             raise NotCovered("a buoy or buoyant segment of a slack line (H = 0) would lift the line "
@@ -1887,8 +1902,9 @@ def slack_tents(line, sA, sB):
                                  "its lift (a vertical tent from the anchor is not covered)")
         if zmin < -1e-9 * line.Lt:
             raise NotCovered("a buoyant tent of a slack line would fold below the seabed")
-        out.append((s_lo, s, pcs, -r[2]))      # -r[2] > 0: the tent stands on the anchor
-        if r[2] < 0.0:
+        on_anchor = r[2] < 0.0 and r[4] is None    # else a clump at the foot carries -r[2]
+        out.append((s_lo, s, pcs, -r[2] if on_anchor else 0.0))      # > 0: stands on the anchor
+        if on_anchor:
             break
         top = s_lo
     return out[::-1]

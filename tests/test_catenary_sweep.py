@@ -376,6 +376,8 @@ class _Arc:
             seen = seen or Nb < 0.0
             if seen and Nt < 0.0 <= Nb:
                 return hi + Nt / self.w[j], 0.0
+            if seen and Nb < 0.0 <= Nb + p:         # at a clump: it carries -Nb, rests Nb + p
+                return lo, Nb, Nb + p
             seen = seen or Nb + p < 0.0
         N = self.net(0.0, s_hi)
         return (0.0, N) if seen and N < 0.0 else None
@@ -409,12 +411,12 @@ class _Arc:
         """Along-seabed extent of [a, b] with tension T at b falling by rate(j) per metre toward
         a (zero tension: unstretched), and the tension at a."""
         D = 0.0
-        for j, lo, hi, _ in reversed(self.pieces(a, b)):
+        for j, lo, hi, p in reversed(self.pieces(a, b)):
             r = rate(j)
             l = hi - lo
             u = min(l, T / r) if r > 0.0 else l          # stretched length
             D += l + _lin_int(lambda s, T=T, r=r: max(T - r * s, 0.0), 0.0, u) / self.EA[j]
-            T = max(T - r * l, 0.0)
+            T = max(T - r * l - p * r / self.w[j], 0.0)  # a lying clump at lo: P (sin a + cb cos a)
         return D, T
 
 
@@ -482,10 +484,10 @@ def _implied_lifted(case, r):
             s_hi = brentq(tent, core + 1e-9 * Lt, cur, xtol=1e-13 * Lt)
             d, T1 = ln.bed(T, s_hi, cur, rate)
         if Tc <= 0.0 and T1 <= 0.0:                 # a tent in the zero-tension part (H = 0)
-            s_lo, N0 = ln.lift_off(s_hi)
+            s_lo, N0, *rest = ln.lift_off(s_hi)
             D += d
             grounded += cur - s_hi
-            if N0 < 0.0:                            # standing on the anchor: lifts it by -N0
+            if N0 < 0.0 and not rest:               # standing on the anchor: lifts it by -N0
                 return X - x - D * ca, Z - z - D * sa, 0.0, -N0, grounded
             cur, T = s_lo, 0.0
             continue
@@ -503,9 +505,11 @@ def _implied_lifted(case, r):
         try:
             s_hi = brentq(rise, core + 1e-9 * Lt, cur, xtol=1e-14 * Lt)
             d, Th = ln.bed(T, s_hi, cur, rate)
-            s_lo, N0 = ln.lift_off(s_hi)
-            merged = ha > 0.0 and (N0 < 0.0 or (ln.buoyant_top(s_lo) is None and
-                                                hang(s_lo, Th, s_lo)[0] < 0.0))
+            s_lo, N0, *rest = ln.lift_off(s_hi)
+            # a clump at the lift-off: its resting part loads the seabed below (cb = 0 if raised)
+            Tlo = max(Th - rest[0] * (sa + cb * ca), 0.0) if rest else Th
+            merged = ha > 0.0 and ((N0 < 0.0 and not rest) or (ln.buoyant_top(s_lo) is None and
+                                                                hang(s_lo, Tlo, s_lo)[0] < 0.0))
         except ValueError:
             merged = ha > 0.0
             if not merged:
@@ -524,9 +528,9 @@ def _implied_lifted(case, r):
         grounded += cur - s_hi
         x += xa
         z += za
-        if N0 < 0.0:                                # the arch reaches the anchor
+        if N0 < 0.0 and not rest:                   # the arch reaches the anchor
             return X - x - D * ca, Z - z - D * sa, Ha, Ha * t - N0, grounded
-        cur, T = s_lo, Th
+        cur, T = s_lo, Tlo
 
 
 def _lifted_sweep(cases, title):
@@ -609,3 +613,41 @@ def test_random_sweep_u_arches():
     counts = _lifted_sweep(_u_arch_cases(np.random.default_rng(20261216), 300),
                            "U-shapes with a buoyant element")
     assert counts["U-shape, lifted arch"] >= 100 and counts["U-shape, arch from the anchor"] >= 3
+
+
+def _clump_lift_cases(rng, n):
+    """chain / clump / chain / buoy / chain: the arch over the buoy may leave the seabed at the
+    clump (partly resting there), lift it whole, or leave above it. Anchor on a flat seabed
+    with friction 0, 0.3 or 1; spans from 60 % of the reach to taut. (Sloped seabeds are not
+    sampled: on +-3 deg with friction 1, 2 of 360 lines found no equilibrium, docs/catenary.md.)"""
+    out = []
+    for _ in range(n):
+        Lt = rng.uniform(300.0, 2000.0)
+        wc = rng.uniform(300.0, 3000.0)
+        EAc = rng.uniform(5e8, 2e9)
+        f1, f2 = rng.uniform(0.2, 0.4), rng.uniform(0.02, 0.15)
+        L = [f1 * Lt, f2 * Lt, (1.0 - f1 - f2) * Lt]
+        w = [wc, wc * rng.uniform(0.7, 1.3), wc * rng.uniform(0.7, 1.3)]
+        EA = [EAc] * 3
+        B = rng.uniform(0.05, 0.25) * wc * Lt
+        P = [rng.uniform(0.1, 1.5) * B, -B]
+        slope = cb = ha = 0.0
+        cb = float(rng.choice([0.0, 0.3, 1.0]))
+        room = max(L[-1] - B / w[-1], 0.05 * L[-1])
+        hB = rng.uniform(0.05, 0.5) * room
+        X = rng.uniform(0.93 if ha else 0.6, 1.0) * math.sqrt(max(Lt * Lt - (hB - ha) ** 2, 0.0))
+        Z = hB - ha + X * math.tan(math.radians(slope))
+        out.append((L, w, EA, P, cb, ha, slope, X, Z))
+    return out
+
+
+def test_random_sweep_arch_at_a_clump():
+    from symmoor.catenary_scalar import Line, solve
+    cases = _clump_lift_cases(np.random.default_rng(20261217), 240)
+    counts = _lifted_sweep(cases, "arches over a buoy next to a clump")
+    resting = 0
+    for L, w, EA, P, cb, ha, slope, X, Z in cases:     # the test's count: clump at the lift-off
+        sol = solve(Line(L, w, EA, P, cb, ha, slope), X, Z)
+        resting += any(p[0] == "clump" for p in sol.pieces) and "arch" in sol.branch
+    print(f"  arch leaving the seabed at the clump: {resting}")
+    assert resting >= 30 and counts["touchdown, lifted arch"] >= 50

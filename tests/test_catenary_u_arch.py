@@ -140,3 +140,96 @@ def test_anchor_hang_reaching_into_the_arch_is_refused():
     # buoy (a buoyant element in the hanging part of a U-shape): refused with the reason
     with pytest.raises(CatenaryError, match="anchor's hanging part"):
         solve_line(BUOY, 640.0, 60.0 - 640.0 * T2, anchor_height=20.0, seabed_slope_deg=-2.0)
+
+
+# --- an arch that leaves the seabed at a clump weight (the clump partly resting) -------------
+def _clump_arch(P):
+    return [ch(300.0), PointBody(P), ch(100.0), PointBody(-4e5), ch(400.0)]
+
+
+def test_arch_leaving_the_seabed_at_a_clump_closed_form():
+    # chain 300 m / clump 300 kN / chain 100 m / buoy 400 kN / chain 400 m, flat frictionless
+    # seabed, fairlead tensions (H, V_B). The arch starts at the clump carrying c of its weight
+    # (V = c just above it), V = c + 100 w below the buoy, c + 100 w - B above it, and touches
+    # down where V = 0 after l3 = (B - 100 w - c) / w. Its ends are on the seabed: the rise
+    # of the catenary pieces sum(sqrt(H^2 + V^2) / w + V^2 / (2 w EA)) over them is zero, which
+    # fixes c (brentq); the rest lies stretched by H.
+    H, VB, B, C = 150e3, 200e3, 4e5, 3e5
+
+    def piece(v0, v1):            # (rise, span) of a chain piece with V from v0 to v1
+        z = (math.hypot(H, v1) - math.hypot(H, v0)) / W + (v1 * v1 - v0 * v0) / (2.0 * W * EA)
+        x = H / W * (math.asinh(v1 / H) - math.asinh(v0 / H)) + H * (v1 - v0) / (W * EA)
+        return z, x
+
+    def arch(c):
+        z1, x1 = piece(c, c + 100.0 * W)
+        z3, x3 = piece(c + 100.0 * W - B, 0.0)
+        return z1 + z3, x1 + x3, (B - 100.0 * W - c) / W
+
+    c = brentq(lambda c: arch(c)[0], 0.0, C, xtol=1e-9)
+    assert 0.0 < c < C
+    _, xa, l3 = arch(c)
+    Ls = VB / W
+    zs, xs = _rise_span(H, Ls, W, EA)
+    lying = 300.0 + (400.0 - l3 - Ls)
+    X = lying * (1.0 + H / EA) + xa + xs
+    r = solve_line(_clump_arch(C), X, zs, n_points=2000)
+    assert r.branch == "touchdown, lifted arch"
+    assert r.H_fairlead == pytest.approx(H, rel=1e-9)
+    assert r.V_fairlead == pytest.approx(VB, rel=1e-9)
+    assert r.H_anchor == pytest.approx(H, rel=1e-9) and r.V_anchor == 0.0
+    assert r.grounded_length == pytest.approx(lying, rel=1e-9)
+    s, x, z = r.profile
+    i = int(np.argmin(abs(s - 300.0)))
+    assert s[i] == pytest.approx(300.0) and abs(z[i]) < 1e-9 and z[i + 1] > 0.0   # kink at the clump
+    assert abs(z[s < 300.0]).max() < 1e-9
+
+
+def _clump_state(P, B):
+    from symmoor.catenary_scalar import Line, solve
+    sol = solve(Line([300.0, 100.0, 400.0], [W] * 3, [EA] * 3, [P, -B]), 700.0, 100.0)
+    return any(p[0] == "clump" for p in sol.pieces), np.array([sol.H, sol.V, sol.H_A, sol.V_A])
+
+
+@pytest.mark.parametrize("which, a, b", [
+    ("clump", 1e4, 1.5e5),        # light clump lifted whole with the arch / partly resting
+    ("buoy", 1.5e5, 2.5e5),       # weak buoy: the arch leaves the seabed above the lying clump
+])
+def test_arch_at_a_clump_is_continuous(which, a, b):
+    # bisect in the clump's (buoy's) weight between the configurations with the clump partly
+    # resting at the lift-off (a "clump" piece) and without: forces equal either side
+    def state(v):
+        return _clump_state(v, 4e5) if which == "clump" else _clump_state(3e5, v)
+    sa, sb = state(a)[0], state(b)[0]
+    assert sa != sb
+    for _ in range(60):
+        m = 0.5 * (a + b)
+        if state(m)[0] == sa:
+            a = m
+        else:
+            b = m
+    fa, fb = state(a)[1], state(b)[1]
+    assert abs(fa - fb).max() <= 1e-6 * abs(fa).max(), (fa, fb)
+
+
+@pytest.mark.parametrize("X, Z, kw", [
+    (700.0, 100.0, {}),
+    (700.0, 100.0, dict(cb=0.5)),
+    (650.0, 100.0, dict(cb=0.5)),                       # the resting clump takes the tension to 0
+    (700.0, 100.0 + 700.0 * T2, dict(seabed_slope_deg=2.0, cb=0.3)),
+    (650.0, 100.0, dict(anchor_height=20.0)),
+])
+def test_arch_at_a_clump_stiffness_vs_central_differences(X, Z, kw):
+    segs = _clump_arch(3e5)
+    r = solve_line(segs, X, Z, **kw)
+    assert "lifted arch" in r.branch
+    d = 1e-4
+    fd = np.empty((2, 2))
+    for j, (dx, dz) in enumerate([(d, 0.0), (0.0, d)]):
+        p = solve_line(segs, X + dx, Z + dz, **kw)
+        m = solve_line(segs, X - dx, Z - dz, **kw)
+        assert p.branch == m.branch == r.branch
+        fd[:, j] = [(p.H_fairlead - m.H_fairlead) / (2 * d), (p.V_fairlead - m.V_fairlead) / (2 * d)]
+    K = r.stiffness
+    assert np.all(np.isfinite(K))
+    assert np.allclose(K, fd, rtol=1e-5, atol=1e-5 * np.abs(K).max()), (K, fd)
