@@ -80,14 +80,14 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="300 s runs, 4 per executor, no big sweep")
     ap.add_argument("--duration", type=float, default=None, help="run length [s] (default 10800)")
-    ap.add_argument("--runs", type=int, default=None, help="jobs per executor (default 8: 4 seeds x 2 headings)")
+    ap.add_argument("--runs", type=int, default=None, help="jobs per executor (default 32: 16 seeds x 2 headings)")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--no-big", action="store_true", help="skip the 64-run example sweep")
     args = ap.parse_args()
     duration = args.duration or (300.0 if args.quick else 10800.0)
     # seeds x 2 headings with as many seeds per executor as a multiple of the workers, so that
     # each executor computes the same number of forcing-table sets (a worker keeps its tables)
-    n = args.runs or (4 if args.quick else 8)
+    n = args.runs or (4 if args.quick else 32)
     big = not (args.no_big or args.quick)
     single_thread_blas()
     settings = {"duration": duration, "transient": min(1200.0, duration / 3), "jit": True}
