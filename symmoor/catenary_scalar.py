@@ -138,6 +138,7 @@ class Line:
         self.held = self.ca * self.cbe >= abs(self.sa)       # zero-tension line stays put
         self.W = sum(wi * Li for wi, Li in zip(self.w, self.L)) + sum(self.P)
         self.seen: set = set()          # reasons met while iterating (for the error message)
+        self.stalls: list[tuple[float, float]] = []     # where Newton stopped (H, V_B)
         self.lift = any(v < 0.0 for v in self.w) or any(v < 0.0 for v in self.P)   # may lift arches
         self.arches = self.tents = 0      # lifted arches / tents of the last forward evaluation
         self.arch_clipped = False
@@ -958,11 +959,13 @@ def _susp_solution(line: Line, X, Z, guess=None):
         except NotCovered:
             pass
     it_total = 0
+    line.stalls = []
     for H0, V0 in starts:
         H, V, ok, it = _newton(line, X, Z, H0, V0)
         it_total += it
         if ok:
             break
+        line.stalls.append((H, V))
     else:
         return None, it_total
     pieces: list[Piece] = []
@@ -993,7 +996,46 @@ def _susp_solution(line: Line, X, Z, guess=None):
     return out, it_total
 
 
-def _no_equilibrium(line: Line, it):
+def _tent_arch_jump(line: Line, X, Z):
+    """Where Newton stopped (``line.stalls``), does the forward map jump between a friction-held
+    tent over a buoy and an arch leaving the seabed at a clump weight? Returns the message, or
+    ``None``. (The arch that rests at the clump starts there with a finite horizontal tension,
+    not 0: the fully mobilised seabed friction of the model gives no arch in between.)"""
+    if not (line.lift and line.held and line.cbe > 0.0 and line.ha == 0.0):
+        return None
+    for H, V in getattr(line, "stalls", []):
+        tent: tuple[float, float, int] | None = None
+        arch: tuple[float, float, int, float] | None = None
+        for f in (1.0 - 1e-7, 1.0 + 1e-7):
+            pieces: list[Piece] = []
+            try:
+                x, z = line.fwd(H * f, V * f, pieces, set())[:2]
+            except (NotCovered, ValueError, OverflowError, ZeroDivisionError):
+                continue
+            clump = [p for p in pieces if p[0] == "clump"]
+            if any(p[0] == "vert" for p in pieces):
+                tent = (x, z, int(next(p[1] for p in pieces if p[0] == "vert")))
+            elif clump and line.arches:
+                up = next(p for p in pieces[pieces.index(clump[0]):] if p[0] == "susp")
+                arch = (x, z, int(clump[0][1]), float(up[3]))  # type: ignore[misc]
+        if tent is not None and arch is not None:
+            xt, zt, jt = tent
+            xa, za, jc, Ha = arch
+            if math.hypot(xa - xt, za - zt) > 1e-6 * line.Lt:
+                return (f"not covered: the span lies between a friction-held vertical tent over the "
+                        f"buoy at connection {jt + 1} and an arch leaving the seabed at the clump weight "
+                        f"at connection {jc + 1}; with fully mobilised seabed friction the model's arch "
+                        f"resting at the clump starts at a horizontal tension of {Ha:.4g} N, not 0, so "
+                        f"its tents and arches jump there (about span_x {xt:.6g} m to {xa:.6g} m at "
+                        f"this fairlead height) and Newton stopped at the jump; a partly mobilised "
+                        f"friction state is not modelled")
+    return None
+
+
+def _no_equilibrium(line: Line, it, X=None, Z=None):
+    jump = _tent_arch_jump(line, X, Z) if X is not None else None
+    if jump is not None:
+        return jump
     why = [f"no equilibrium found ({it} Newton iterations)"]
     if line.sa != 0.0 and not line.held:
         why.append(f"on this {line.slope_deg:g} deg seabed with friction {line.cbe:g} < tan(slope) a slack "
@@ -1079,7 +1121,7 @@ def solve(line: Line, X, Z, max_strain=0.25, guess=None) -> Solution:
         if sol is None:
             sol, it = _susp_solution(line, X, Z, guess)
             if sol is None:
-                raise NotCovered(_no_equilibrium(line, it))
+                raise NotCovered(_no_equilibrium(line, it, X, Z))
     elif hB <= tolz:
         if line.ha == 0.0:
             sol = _on_seabed(line, X)
@@ -1093,7 +1135,7 @@ def solve(line: Line, X, Z, max_strain=0.25, guess=None) -> Solution:
             else:
                 sol, it = _susp_solution(line, X, Z, guess)
                 if sol is None:
-                    raise NotCovered(_no_equilibrium(line, it))
+                    raise NotCovered(_no_equilibrium(line, it, X, Z))
     sol.strain = _check_pieces(line, sol)
     if sol.strain > max_strain:
         raise NotCovered(f"largest strain {sol.strain:.3g} exceeds the limit {max_strain:g}")
