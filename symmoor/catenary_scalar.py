@@ -633,50 +633,50 @@ def _slack_slide(line: Line, X, hB):
     sB, VB, kvB, pB, _ = hb
     ca, sa, cbe = line.ca, line.sa, line.cbe
     D = X / ca
-    # lying pieces from the foot toward the anchor: (segment, length, point body below)
-    items = []
+    qp = -sa - cbe * ca                 # tension rise toward the anchor per unit weight
     s = 0.0
     for j in range(line.n):
-        a, b = s, min(s + line.L[j], sB)
-        if b > a:
-            items.append((j, b - a, line.P[j - 1] if j else 0.0))
-        s += line.L[j]
-    items.reverse()
-    T = E = lt = 0.0
-    bed = []
-    done = False
-    for j, l, Pb in items:
-        wj, EAj = line.w[j], line.EA[j]
-        if wj < 0.0:
+        if s < sB and line.w[j] < 0.0:
             raise NotCovered(f"buoyant segment {j + 1} lies in the part of the line that slides down the "
                              "slope (friction below tan(slope)); an arch there is not covered")
-        q = wj * (-sa - cbe * ca)
-        full = l + (T * l + 0.5 * q * l * l) / EAj
-        if E + full >= D:
-            c0 = -(D - E)
-            a1 = 1.0 + T / EAj
-            a2 = 0.5 * q / EAj
-            x = -2.0 * c0 / (a1 + math.sqrt(max(a1 * a1 - 4.0 * a2 * c0, 0.0)))
-            bed.append((j, x, T, -q))
-            lt += x
-            T += q * x
-            dT = q / (1.0 + T / EAj)
-            done = True
-            break
-        bed.append((j, l, T, -q))
-        E += full
-        T += q * l
-        lt += l
-        if Pb < 0.0:
+        if j and 0.0 < s < sB and line.P[j - 1] < 0.0:
             raise NotCovered(f"the buoy at connection {j} lies in the part of the line that slides down "
                              "the slope (friction below tan(slope)); an arch there is not covered")
-        T += Pb * (-sa - cbe * ca)
-    if not done:
+        s += line.L[j]
+    # the taut part is the anchor's side of the line, the arc [0, x] (zero tension at x, the pile
+    # above it up to the foot): with x = S_k + u inside segment k its tension is q_k u + b below
+    # segment k's part and its along-slope extent e0 + e1 u + e2 u^2
+    s = 0.0
+    for k in range(line.n):
+        lk = min(line.L[k], sB - s)
+        if lk <= 0.0:
+            return None
+        qk = line.w[k] * qp
+        e0, e1, e2, b = 0.0, 1.0, 0.5 * qk / line.EA[k], 0.0
+        bed = []
+        for j in range(k - 1, -1, -1):
+            b += line.P[j] * qp
+            bed.append((j, b))
+            e0 += line.L[j] + (b * line.L[j] + 0.5 * line.w[j] * qp * line.L[j] ** 2) / line.EA[j]
+            e1 += qk * line.L[j] / line.EA[j]
+            b += line.w[j] * qp * line.L[j]
+        c0 = e0 - D
+        if e0 + lk * (e1 + e2 * lk) >= D:
+            u = -2.0 * c0 / (e1 + math.sqrt(max(e1 * e1 - 4.0 * e2 * c0, 0.0))) if c0 < 0.0 else 0.0
+            break
+        s += line.L[k]
+    else:                               # too short: taut all along
         return None
+    T = qk * u + b
+    dT = qk / (e1 + 2.0 * e2 * u)
     pieces: list[Piece] = [("anchor", T * ca, T * sa)]
-    for j, l, T0, r in reversed(bed):
-        pieces.append(("bed", j, l, T0, r))
-    pieces.append(("pile", bed[-1][0], sB - lt))
+    for j, bj in reversed(bed):
+        pieces.append(("bed", j, line.L[j], qk * u + bj, -line.w[j] * qp))
+    pieces.append(("bed", k, u, 0.0, -qk))
+    for j in range(k, line.n):          # piled at the foot: segment k above x and those up to the foot
+        a, c = max(s + u, sum(line.L[:j])), min(sum(line.L[:j + 1]), sB)
+        if c > a:
+            pieces.append(("pile", j, c - a))
     pieces += pB
     t = line.t
     dA = [[dT, 0.0], [dT * t, 0.0]]
