@@ -139,6 +139,7 @@ class Line:
         self.W = sum(wi * Li for wi, Li in zip(self.w, self.L)) + sum(self.P)
         self.seen: set = set()          # reasons met while iterating (for the error message)
         self.stalls: list[tuple[float, float]] = []     # where Newton stopped (H, V_B)
+        self.mirrored = False           # the reversed copy of a user's line (_reverse)
         self.lift = any(v < 0.0 for v in self.w) or any(v < 0.0 for v in self.P)   # may lift arches
         self.arches = self.tents = 0      # lifted arches / tents of the last forward evaluation
         self.arch_clipped = False
@@ -1085,6 +1086,7 @@ def _reverse(line: Line, X, Z, hB, max_strain):
     """Anchor higher above the seabed than the fairlead: solve the line from its fairlead end
     (the lower end then carries the inner, bracketed anchor-side solve), map back."""
     rev = Line(line.L[::-1], line.w[::-1], line.EA[::-1], line.P[::-1], 0.0, hB, -line.slope_deg)
+    rev.mirrored = True                 # messages number connections as the user's line
     return _from_reversed(solve(rev, X, -Z, max_strain), line.t)
 
 
@@ -1142,6 +1144,37 @@ def solve(line: Line, X, Z, max_strain=0.25, guess=None) -> Solution:
     return sol
 
 
+def _below_text(line: Line, sol: Solution, j, l):
+    """Message for a suspended piece (segment ``j``, ``l`` of it) ending below the seabed. With a
+    raised anchor, a clump and a buoyant element, where that end is a clump weight, the message
+    names the configuration the line takes there (seen by an energy minimisation of the chain,
+    docs/catenary.md) instead of claiming that the line passes below the seabed."""
+    S = _prefix(line)
+    k = None
+    if (line.ha > 0.0 and "arch" in sol.branch and j < line.n - 1
+            and abs(S[j] + l - S[j + 1]) <= 1e-9 * line.Lt and line.P[j] > 0.0):
+        k = next((i for i in range(line.n) if line.w[i] < 0.0 or (i < line.n - 1 and line.P[i] < 0.0)),
+                 None)
+    if k is None:
+        return "the line would pass below the seabed (two contact stretches are not covered)"
+    n, back = line.n, getattr(line, "mirrored", False)       # connection numbers of the user's line
+    clump = n - 1 - j if back else j + 1
+    if line.w[k] < 0.0:
+        what = f"the buoyant segment {n - k if back else k + 1}"
+    else:
+        what = f"the buoy at connection {n - 1 - k if back else k + 1}"
+    if sol.branch.endswith("arch from the anchor"):
+        return (f"not covered: the raised anchor's hanging part would come down onto the seabed at "
+                f"(or just before) the clump weight at connection {clump}, resting there, with an arch "
+                f"over {what} beyond it; the solver's one piece hung from the anchor over the buoyant "
+                f"element would pass below the seabed at the clump (a raised anchor's hang touching "
+                f"down at a clump next to an arch is not covered)")
+    return (f"not covered: the arch over {what} would leave the seabed at the clump weight at "
+            f"connection {clump}, the clump partly resting there; with a raised anchor (U-shape) the "
+            f"solver's arch leaving the seabed short of the clump would pass below the seabed at it "
+            f"(an arch leaving at a clump is covered only with the anchor on the seabed)")
+
+
 def _check_pieces(line: Line, sol: Solution):
     """Largest strain; raises NotCovered if a suspended piece passes below the seabed."""
     strain = 0.0
@@ -1166,8 +1199,7 @@ def _check_pieces(line: Line, sol: Solution):
             x += dx
             z += dz
             if ha + z - t * x < -tolc:
-                raise NotCovered("the line would pass below the seabed (two contact stretches "
-                                 "are not covered)")
+                raise NotCovered(_below_text(line, sol, j, l))
         elif kind == "bed":
             _, j, l, T, r = p
             strain = max(strain, T / line.EA[j], (T - r * l) / line.EA[j])
