@@ -38,31 +38,42 @@ def _irvine(H, Vt, l, w, EA):
     return dx, dz
 
 
-def _shoot(segs, cb, slope, H, VB):
+def _shoot(segs, cb, slope, H, VB, P=None):
     """From the fairlead forces down to the anchor: (x, z) of the suspended part, along-slope
-    extent of the lying part, anchor tension, arc of the touchdown from the anchor."""
+    extent of the lying part, anchor tension, arc of the touchdown from the anchor, whether it
+    touches down at a clump weight. ``P[i]``: clump weight at the top of segment i (N)."""
     a = math.radians(slope)
-    ca, sa = math.cos(a), math.sin(a)
+    ca, sa, Ht = math.cos(a), math.sin(a), H * math.tan(a)
     held = cb * ca >= abs(sa)
+    P = P or [0.0] * (len(segs) - 1)
     S = [0.0]
     for seg in segs:
         S.append(S[-1] + seg[0])
     x = z = 0.0
-    V = VB
+    V, T = VB, None
     for i in range(len(segs) - 1, -1, -1):
         l, w, EA = segs[i]
-        if V - w * l > H * math.tan(a):
+        if V - w * l > Ht:
             dx, dz = _irvine(H, V, l, w, EA)
             x, z, V = x + dx, z + dz, V - w * l
+            if i and V - P[i - 1] <= Ht:
+                # the clump at the foot of segment i rests on the seabed: its balance normal to the
+                # slope gives the normal force N = cos(a) (P - (V - H tan a)), along the slope the
+                # lying line's tension T = H cos(a) + (V - P) sin(a) - cb N (friction toward the anchor)
+                T = H * ca + (V - P[i - 1]) * sa - cb * ca * (P[i - 1] - (V - Ht))
+                s_td, top = S[i], i - 1
+                break
+            V -= P[i - 1] if i else 0.0
             continue
-        ls = (V - H * math.tan(a)) / w               # touches down tangentially: V = H tan(a)
+        ls = (V - Ht) / w                            # touches down tangentially: V = H tan(a)
         dx, dz = _irvine(H, V, ls, w, EA)
         x, z = x + dx, z + dz
-        s_td, top = S[i] + l - ls, i
+        T, s_td, top = H / ca, S[i] + l - ls, i
         break
-    else:
+    if T is None:
         return None
-    T, D, zero = H / ca, 0.0, False
+    conn = T != H / ca
+    D, zero, T = 0.0, T <= 0.0, max(T, 0.0)          # friction at the clump may hold all of it
     for i in range(top, -1, -1):
         l, w, EA = segs[i]
         l = min(l, s_td - S[i])
@@ -76,7 +87,10 @@ def _shoot(segs, cb, slope, H, VB):
         else:
             D += l + (T * l - 0.5 * r * l * l) / EA
             T -= r * l
-    return x, z, D, T, s_td
+        if i and not zero:                            # a clump lying on the seabed
+            dT = P[i - 1] * (sa + cb * ca)
+            T, zero = (0.0, True) if 0.0 < dT and T <= dT else (T - dT, False)
+    return x, z, D, T, s_td, conn
 
 
 def _taut_from_anchor(segs, TA, k, lmax):
@@ -117,37 +131,40 @@ def _segs(rng):
             for _ in range(n)]
 
 
-def _line(segs, cb, slope):
-    return cs.Line([s[0] for s in segs], [s[1] for s in segs], [s[2] for s in segs], None, cb, 0.0, slope)
+def _line(segs, cb, slope, P=None):
+    return cs.Line([s[0] for s in segs], [s[1] for s in segs], [s[2] for s in segs], P, cb, 0.0, slope)
 
 
 def test_touchdown_branches_on_sloped_friction_seabed_close_with_the_shot_line():
-    # seeded: slope +-15 deg, cb in [0, 1.5], one and three segments, fairlead 2-40 % of the line
+    # seeded: slope +-15 deg, cb in [0, 1.5], one and three segments (clump weights at some
+    # connections), fairlead 2-40 % of the line
     # above the seabed: every touchdown branch (plain, anchor slack, piled at the anchor, on
     # seabeds rising and falling, friction above and below tan(slope))
     rng = random.Random(11)
     seen: Counter = Counter()
-    for _ in range(300):
+    for _ in range(500):
         slope, cb, segs = rng.uniform(-15.0, 15.0), rng.uniform(0.0, 1.5), _segs(rng)
+        P = [rng.choice([0.0, rng.uniform(0.0, 300.0) * segs[0][1]]) for _ in segs[1:]]   # clumps
         Lt = sum(s[0] for s in segs)
         a = math.radians(slope)
         X = rng.uniform(0.4, 1.0) * Lt * math.cos(a)
         Z = X * math.tan(a) + rng.uniform(0.02, 0.4) * Lt
         try:
-            sol = cs.solve(_line(segs, cb, slope), X, Z)
+            sol = cs.solve(_line(segs, cb, slope, P), X, Z)
         except cs.NotCovered:
             seen["refused"] += 1
             continue
         if sol.H <= 0.0 or not sol.branch.startswith("touchdown"):
             continue
-        x, z, D, TA, s_td = _shoot(segs, cb, slope, sol.H, sol.V)
+        x, z, D, TA, s_td, conn = _shoot(segs, cb, slope, sol.H, sol.V, P)
         held = cb * math.cos(a) >= abs(math.sin(a))
         seen[(sol.branch, slope > 0.0, held)] += 1
+        seen["at a clump"] += conn
         assert X - x == pytest.approx(D * math.cos(a), abs=1e-9 * Lt)
         assert Z - z == pytest.approx(D * math.sin(a), abs=1e-9 * Lt)
         assert math.hypot(sol.H_A, sol.V_A) == pytest.approx(TA, abs=1e-9 * sol.H)
         assert sol.grounded == pytest.approx(s_td, abs=1e-9 * Lt)
-    assert seen["refused"] <= 3
+    assert seen["refused"] <= 5 and seen["at a clump"] >= 3, seen
     for key in [("touchdown", True, True), ("touchdown", False, True), ("touchdown", False, False),
                 ("touchdown, anchor slack", True, True), ("touchdown, anchor slack", False, True),
                 ("touchdown, piled at the anchor", True, False)]:
