@@ -312,3 +312,101 @@ def test_closed_form_fast_path_equals_the_general_solve_on_sloped_friction_seabe
             assert u == pytest.approx(v, rel=1e-9, abs=1e-9 * w_ * L_)
         assert s.grounded == pytest.approx(g.grounded, rel=1e-12)
     assert fast >= 50
+
+
+def _down(segs, P, s0, V, H, target):
+    """Suspended from arc s0 (vertical tension V there) toward the anchor until V falls to
+    ``target`` after having been above it: x, z, arc where it stops (0: the anchor)."""
+    S = [0.0]
+    for seg in segs:
+        S.append(S[-1] + seg[0])
+    x = z = 0.0
+    s, armed = s0, V > target
+    i = max(j for j in range(len(segs)) if S[j] < s0)
+    while True:
+        l, w, EA = segs[i]
+        if armed and V - w * (s - S[i]) <= target:
+            ls = (V - target) / w
+            dx, dz = _irvine(H, V, ls, w, EA)
+            return x + dx, z + dz, s - ls
+        dx, dz = _irvine(H, V, s - S[i], w, EA)
+        x, z, V, s = x + dx, z + dz, V - w * (s - S[i]), S[i]
+        if i == 0:
+            return x, z, 0.0
+        V -= P[i - 1]
+        armed = armed or V > target
+        i -= 1
+
+
+def _lie(segs, P, s0, s1, T, slope, cb):
+    """Lying from arc s0 (tension T) down to arc s1 < s0 with the friction rule of the module
+    docstring: along-slope extent, tension at s1."""
+    a = math.radians(slope)
+    sa, ca = math.sin(a), math.cos(a)
+    held = cb * ca >= abs(sa)
+    S = [0.0]
+    for seg in segs:
+        S.append(S[-1] + seg[0])
+    D, zero = 0.0, False
+    for i in range(len(segs) - 1, -1, -1):
+        lo, hi = max(S[i], s1), min(S[i + 1], s0)
+        if hi <= lo:
+            continue
+        l, w, EA = hi - lo, segs[i][1], segs[i][2]
+        r = w * (sa + cb * ca)
+        if zero:
+            D += l if held else 0.0
+        elif r > 0.0 and T <= r * l:
+            l0 = T / r
+            D += l0 + T * T / (2.0 * r * EA) + ((l - l0) if held else 0.0)
+            T, zero = 0.0, True
+        else:
+            D += l + (T * l - 0.5 * r * l * l) / EA
+            T -= r * l
+    return D, T
+
+
+def test_lifted_arch_on_sloped_friction_seabed_closes_with_the_shot_line():
+    # seeded: three segments, a buoy at one connection, slope +-15 deg, cb in [0, 1.5]. Shoot the
+    # solver's fairlead forces down to the touchdown, lie with friction to the arch's upper end
+    # (taken from the solver's pieces: the shooting parameter), hang the arch with H_a = T cos(a)
+    # and V = H_a tan(a) at its top (no friction in the air) until V is H_a tan(a) again (net
+    # weight zero), lie to the anchor: the arch's chord must lie on the seabed, the line close at
+    # the anchor, and the anchor tension agree
+    rng = random.Random(41)
+    seen: Counter = Counter()
+    for _ in range(150):
+        slope, cb = rng.uniform(-15.0, 15.0), rng.uniform(0.0, 1.5)
+        a = math.radians(slope)
+        ca, sa, t = math.cos(a), math.sin(a), math.tan(a)
+        segs = [(rng.uniform(300.0, 800.0), rng.uniform(300.0, 2000.0), 10.0 ** rng.uniform(8.0, 9.5))
+                for _ in range(3)]
+        j = rng.choice([0, 1])
+        P = [0.0, 0.0]
+        P[j] = -rng.uniform(0.05, 0.5) * segs[j][1] * segs[j][0]
+        Lt = sum(s[0] for s in segs)
+        X = rng.uniform(0.6, 1.0) * Lt * ca
+        Z = X * t + rng.uniform(0.02, 0.3) * Lt
+        try:
+            sol = cs.solve(_line(segs, cb, slope, P), X, Z)
+        except cs.NotCovered:
+            continue
+        if sol.branch != "touchdown, lifted arch":
+            continue
+        arc, s_hi, prev = 0.0, None, None
+        for p in sol.pieces[1:]:
+            if p[0] == "bed" and prev == "susp":
+                s_hi = arc
+            arc += p[2] if p[0] in ("bed", "susp", "pile") else 0.0
+            prev = p[0]
+        x1, z1, s_td = _down(segs, P, Lt, sol.V, sol.H, sol.H * t)
+        D1, T_hi = _lie(segs, P, s_td, s_hi, sol.H / ca, slope, cb)
+        Ha = T_hi * ca
+        x2, z2, s_lo = _down(segs, P, s_hi, Ha * t, Ha, Ha * t)
+        D3, TA = _lie(segs, P, s_lo, 0.0, T_hi, slope, cb)
+        assert z2 - x2 * t == pytest.approx(0.0, abs=1e-9 * Lt)
+        assert x1 + x2 + (D1 + D3) * ca == pytest.approx(X, abs=1e-9 * Lt)
+        assert z1 + z2 + (D1 + D3) * sa == pytest.approx(Z, abs=1e-9 * Lt)
+        assert math.hypot(sol.H_A, sol.V_A) == pytest.approx(TA, abs=1e-9 * sol.H)
+        seen[slope > 0.0, cb * ca >= abs(sa)] += 1
+    assert seen[True, True] >= 5 and seen[False, True] >= 5 and seen[True, False] >= 1, seen
