@@ -410,3 +410,47 @@ def test_lifted_arch_on_sloped_friction_seabed_closes_with_the_shot_line():
         assert math.hypot(sol.H_A, sol.V_A) == pytest.approx(TA, abs=1e-9 * sol.H)
         seen[slope > 0.0, cb * ca >= abs(sa)] += 1
     assert seen[True, True] >= 5 and seen[False, True] >= 5 and seen[True, False] >= 1, seen
+
+
+def test_lifted_tent_on_sloped_friction_seabed_closes_with_the_shot_line():
+    # seeded: three segments, a buoy at one connection, slope +-15 deg, cb in [0.3, 1.5] (the
+    # tent needs friction that takes the tension to zero before the buoy). Shoot the fairlead
+    # forces to the touchdown, lie with friction to the anchor (zero tension: held, unstretched),
+    # except the tent: two vertical legs from the buoy to the seabed, zero tension at the feet, of
+    # equal height l + w l^2 / (2 EA) and together as heavy as the buoy's lift (net weight zero)
+    rng = random.Random(51)
+    seen: Counter = Counter()
+    for _ in range(100):
+        slope, cb = rng.uniform(-15.0, 15.0), rng.uniform(0.3, 1.5)
+        a = math.radians(slope)
+        ca, sa, t = math.cos(a), math.sin(a), math.tan(a)
+        segs = [(rng.uniform(300.0, 800.0), rng.uniform(300.0, 2000.0), 10.0 ** rng.uniform(8.0, 9.5))
+                for _ in range(3)]
+        j = rng.choice([0, 1])
+        P = [0.0, 0.0]
+        P[j] = -rng.uniform(0.02, 0.3) * segs[j][1] * segs[j][0]
+        Lt = sum(s[0] for s in segs)
+        X = rng.uniform(0.5, 0.9) * Lt * ca
+        Z = X * t + rng.uniform(0.02, 0.3) * Lt
+        try:
+            sol = cs.solve(_line(segs, cb, slope, P), X, Z)
+        except cs.NotCovered:
+            continue
+        if sol.branch != "touchdown, lifted tent":
+            continue
+        x1, z1, s_td = _down(segs, P, Lt, sol.V, sol.H, sol.H * t)
+        D, _ = _lie(segs, P, s_td, 0.0, sol.H / ca, slope, cb)
+        (_, wb, EAb), (_, wt, EAt) = segs[j], segs[j + 1]
+        lb = brentq(_leg_difference, 0.0, -P[j] / wb, args=(-P[j], wb, EAb, wt, EAt), xtol=1e-12)
+        D -= lb + (-P[j] - wb * lb) / wt                  # the legs stand, they do not lie
+        assert x1 + D * ca == pytest.approx(X, abs=1e-9 * Lt)
+        assert z1 + D * sa == pytest.approx(Z, abs=1e-9 * Lt)
+        assert sol.H_A == 0.0 and sol.V_A == 0.0
+        seen[slope > 0.0] += 1
+    assert seen[True] >= 2 and seen[False] >= 4, seen
+
+
+def _leg_difference(lb, B, wb, EAb, wt, EAt):
+    # height of the tent's leg below the buoy minus the one above, the legs weighing B together
+    lt = (B - wb * lb) / wt
+    return lb + wb * lb * lb / (2.0 * EAb) - (lt + wt * lt * lt / (2.0 * EAt))
