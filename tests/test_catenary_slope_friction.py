@@ -206,7 +206,7 @@ def test_slack_slide_of_chain_polyester_chain_pulls_on_the_anchor_chain():
     # along-slope span 400 m. The bottom chain lies taut from the anchor over x, zero tension at
     # x, the rest piled at the foot of the 50 m hang: x + q x^2 / (2 EA) = 400, anchor tension
     # q x with q = w (sin 10 - cb cos 10) (the force balance of the taut part). Before, the taut
-    # part was taken from the segments next to the hang (top chain and polyester): 42 % less.
+    # part was taken from the segments next to the hang (top chain and polyester): 36 % less.
     a, cb = math.radians(10.0), 0.05
     q = 1000.0 * (math.sin(a) - cb * math.cos(a))
     x = 2.0 * 400.0 / (1.0 + math.sqrt(1.0 + 2.0 * q * 400.0 / 1e9))
