@@ -38,31 +38,42 @@ def _irvine(H, Vt, l, w, EA):
     return dx, dz
 
 
-def _shoot(segs, cb, slope, H, VB):
+def _shoot(segs, cb, slope, H, VB, P=None):
     """From the fairlead forces down to the anchor: (x, z) of the suspended part, along-slope
-    extent of the lying part, anchor tension, arc of the touchdown from the anchor."""
+    extent of the lying part, anchor tension, arc of the touchdown from the anchor, whether it
+    touches down at a clump weight. ``P[i]``: clump weight at the top of segment i (N)."""
     a = math.radians(slope)
-    ca, sa = math.cos(a), math.sin(a)
+    ca, sa, Ht = math.cos(a), math.sin(a), H * math.tan(a)
     held = cb * ca >= abs(sa)
+    P = P or [0.0] * (len(segs) - 1)
     S = [0.0]
     for seg in segs:
         S.append(S[-1] + seg[0])
     x = z = 0.0
-    V = VB
+    V, T = VB, None
     for i in range(len(segs) - 1, -1, -1):
         l, w, EA = segs[i]
-        if V - w * l > H * math.tan(a):
+        if V - w * l > Ht:
             dx, dz = _irvine(H, V, l, w, EA)
             x, z, V = x + dx, z + dz, V - w * l
+            if i and V - P[i - 1] <= Ht:
+                # the clump at the foot of segment i rests on the seabed: its balance normal to the
+                # slope gives the normal force N = cos(a) (P - (V - H tan a)), along the slope the
+                # lying line's tension T = H cos(a) + (V - P) sin(a) - cb N (friction toward the anchor)
+                T = H * ca + (V - P[i - 1]) * sa - cb * ca * (P[i - 1] - (V - Ht))
+                s_td, top = S[i], i - 1
+                break
+            V -= P[i - 1] if i else 0.0
             continue
-        ls = (V - H * math.tan(a)) / w               # touches down tangentially: V = H tan(a)
+        ls = (V - Ht) / w                            # touches down tangentially: V = H tan(a)
         dx, dz = _irvine(H, V, ls, w, EA)
         x, z = x + dx, z + dz
-        s_td, top = S[i] + l - ls, i
+        T, s_td, top = H / ca, S[i] + l - ls, i
         break
-    else:
+    if T is None:
         return None
-    T, D, zero = H / ca, 0.0, False
+    conn = T != H / ca
+    D, zero, T = 0.0, T <= 0.0, max(T, 0.0)          # friction at the clump may hold all of it
     for i in range(top, -1, -1):
         l, w, EA = segs[i]
         l = min(l, s_td - S[i])
@@ -76,7 +87,10 @@ def _shoot(segs, cb, slope, H, VB):
         else:
             D += l + (T * l - 0.5 * r * l * l) / EA
             T -= r * l
-    return x, z, D, T, s_td
+        if i and not zero:                            # a clump lying on the seabed
+            dT = P[i - 1] * (sa + cb * ca)
+            T, zero = (0.0, True) if 0.0 < dT and T <= dT else (T - dT, False)
+    return x, z, D, T, s_td, conn
 
 
 def _taut_from_anchor(segs, TA, k, lmax):
@@ -117,37 +131,40 @@ def _segs(rng):
             for _ in range(n)]
 
 
-def _line(segs, cb, slope):
-    return cs.Line([s[0] for s in segs], [s[1] for s in segs], [s[2] for s in segs], None, cb, 0.0, slope)
+def _line(segs, cb, slope, P=None):
+    return cs.Line([s[0] for s in segs], [s[1] for s in segs], [s[2] for s in segs], P, cb, 0.0, slope)
 
 
 def test_touchdown_branches_on_sloped_friction_seabed_close_with_the_shot_line():
-    # seeded: slope +-15 deg, cb in [0, 1.5], one and three segments, fairlead 2-40 % of the line
+    # seeded: slope +-15 deg, cb in [0, 1.5], one and three segments (clump weights at some
+    # connections), fairlead 2-40 % of the line
     # above the seabed: every touchdown branch (plain, anchor slack, piled at the anchor, on
     # seabeds rising and falling, friction above and below tan(slope))
     rng = random.Random(11)
     seen: Counter = Counter()
-    for _ in range(300):
+    for _ in range(500):
         slope, cb, segs = rng.uniform(-15.0, 15.0), rng.uniform(0.0, 1.5), _segs(rng)
+        P = [rng.choice([0.0, rng.uniform(0.0, 300.0) * segs[0][1]]) for _ in segs[1:]]   # clumps
         Lt = sum(s[0] for s in segs)
         a = math.radians(slope)
         X = rng.uniform(0.4, 1.0) * Lt * math.cos(a)
         Z = X * math.tan(a) + rng.uniform(0.02, 0.4) * Lt
         try:
-            sol = cs.solve(_line(segs, cb, slope), X, Z)
+            sol = cs.solve(_line(segs, cb, slope, P), X, Z)
         except cs.NotCovered:
             seen["refused"] += 1
             continue
         if sol.H <= 0.0 or not sol.branch.startswith("touchdown"):
             continue
-        x, z, D, TA, s_td = _shoot(segs, cb, slope, sol.H, sol.V)
+        x, z, D, TA, s_td, conn = _shoot(segs, cb, slope, sol.H, sol.V, P)
         held = cb * math.cos(a) >= abs(math.sin(a))
         seen[(sol.branch, slope > 0.0, held)] += 1
+        seen["at a clump"] += conn
         assert X - x == pytest.approx(D * math.cos(a), abs=1e-9 * Lt)
         assert Z - z == pytest.approx(D * math.sin(a), abs=1e-9 * Lt)
         assert math.hypot(sol.H_A, sol.V_A) == pytest.approx(TA, abs=1e-9 * sol.H)
         assert sol.grounded == pytest.approx(s_td, abs=1e-9 * Lt)
-    assert seen["refused"] <= 3
+    assert seen["refused"] <= 5 and seen["at a clump"] >= 3, seen
     for key in [("touchdown", True, True), ("touchdown", False, True), ("touchdown", False, False),
                 ("touchdown, anchor slack", True, True), ("touchdown, anchor slack", False, True),
                 ("touchdown, piled at the anchor", True, False)]:
@@ -189,7 +206,7 @@ def test_slack_slide_of_chain_polyester_chain_pulls_on_the_anchor_chain():
     # along-slope span 400 m. The bottom chain lies taut from the anchor over x, zero tension at
     # x, the rest piled at the foot of the 50 m hang: x + q x^2 / (2 EA) = 400, anchor tension
     # q x with q = w (sin 10 - cb cos 10) (the force balance of the taut part). Before, the taut
-    # part was taken from the segments next to the hang (top chain and polyester): 42 % less.
+    # part was taken from the segments next to the hang (top chain and polyester): 36 % less.
     a, cb = math.radians(10.0), 0.05
     q = 1000.0 * (math.sin(a) - cb * math.cos(a))
     x = 2.0 * 400.0 / (1.0 + math.sqrt(1.0 + 2.0 * q * 400.0 / 1e9))
@@ -295,3 +312,145 @@ def test_closed_form_fast_path_equals_the_general_solve_on_sloped_friction_seabe
             assert u == pytest.approx(v, rel=1e-9, abs=1e-9 * w_ * L_)
         assert s.grounded == pytest.approx(g.grounded, rel=1e-12)
     assert fast >= 50
+
+
+def _down(segs, P, s0, V, H, target):
+    """Suspended from arc s0 (vertical tension V there) toward the anchor until V falls to
+    ``target`` after having been above it: x, z, arc where it stops (0: the anchor)."""
+    S = [0.0]
+    for seg in segs:
+        S.append(S[-1] + seg[0])
+    x = z = 0.0
+    s, armed = s0, V > target
+    i = max(j for j in range(len(segs)) if S[j] < s0)
+    while True:
+        l, w, EA = segs[i]
+        if armed and V - w * (s - S[i]) <= target:
+            ls = (V - target) / w
+            dx, dz = _irvine(H, V, ls, w, EA)
+            return x + dx, z + dz, s - ls
+        dx, dz = _irvine(H, V, s - S[i], w, EA)
+        x, z, V, s = x + dx, z + dz, V - w * (s - S[i]), S[i]
+        if i == 0:
+            return x, z, 0.0
+        V -= P[i - 1]
+        armed = armed or V > target
+        i -= 1
+
+
+def _lie(segs, P, s0, s1, T, slope, cb):
+    """Lying from arc s0 (tension T) down to arc s1 < s0 with the friction rule of the module
+    docstring: along-slope extent, tension at s1."""
+    a = math.radians(slope)
+    sa, ca = math.sin(a), math.cos(a)
+    held = cb * ca >= abs(sa)
+    S = [0.0]
+    for seg in segs:
+        S.append(S[-1] + seg[0])
+    D, zero = 0.0, False
+    for i in range(len(segs) - 1, -1, -1):
+        lo, hi = max(S[i], s1), min(S[i + 1], s0)
+        if hi <= lo:
+            continue
+        l, w, EA = hi - lo, segs[i][1], segs[i][2]
+        r = w * (sa + cb * ca)
+        if zero:
+            D += l if held else 0.0
+        elif r > 0.0 and T <= r * l:
+            l0 = T / r
+            D += l0 + T * T / (2.0 * r * EA) + ((l - l0) if held else 0.0)
+            T, zero = 0.0, True
+        else:
+            D += l + (T * l - 0.5 * r * l * l) / EA
+            T -= r * l
+    return D, T
+
+
+def test_lifted_arch_on_sloped_friction_seabed_closes_with_the_shot_line():
+    # seeded: three segments, a buoy at one connection, slope +-15 deg, cb in [0, 1.5]. Shoot the
+    # solver's fairlead forces down to the touchdown, lie with friction to the arch's upper end
+    # (taken from the solver's pieces: the shooting parameter), hang the arch with H_a = T cos(a)
+    # and V = H_a tan(a) at its top (no friction in the air) until V is H_a tan(a) again (net
+    # weight zero), lie to the anchor: the arch's chord must lie on the seabed, the line close at
+    # the anchor, and the anchor tension agree
+    rng = random.Random(41)
+    seen: Counter = Counter()
+    for _ in range(150):
+        slope, cb = rng.uniform(-15.0, 15.0), rng.uniform(0.0, 1.5)
+        a = math.radians(slope)
+        ca, sa, t = math.cos(a), math.sin(a), math.tan(a)
+        segs = [(rng.uniform(300.0, 800.0), rng.uniform(300.0, 2000.0), 10.0 ** rng.uniform(8.0, 9.5))
+                for _ in range(3)]
+        j = rng.choice([0, 1])
+        P = [0.0, 0.0]
+        P[j] = -rng.uniform(0.05, 0.5) * segs[j][1] * segs[j][0]
+        Lt = sum(s[0] for s in segs)
+        X = rng.uniform(0.6, 1.0) * Lt * ca
+        Z = X * t + rng.uniform(0.02, 0.3) * Lt
+        try:
+            sol = cs.solve(_line(segs, cb, slope, P), X, Z)
+        except cs.NotCovered:
+            continue
+        if sol.branch != "touchdown, lifted arch":
+            continue
+        arc, s_hi, prev = 0.0, None, None
+        for p in sol.pieces[1:]:
+            if p[0] == "bed" and prev == "susp":
+                s_hi = arc
+            arc += p[2] if p[0] in ("bed", "susp", "pile") else 0.0
+            prev = p[0]
+        x1, z1, s_td = _down(segs, P, Lt, sol.V, sol.H, sol.H * t)
+        D1, T_hi = _lie(segs, P, s_td, s_hi, sol.H / ca, slope, cb)
+        Ha = T_hi * ca
+        x2, z2, s_lo = _down(segs, P, s_hi, Ha * t, Ha, Ha * t)
+        D3, TA = _lie(segs, P, s_lo, 0.0, T_hi, slope, cb)
+        assert z2 - x2 * t == pytest.approx(0.0, abs=1e-9 * Lt)
+        assert x1 + x2 + (D1 + D3) * ca == pytest.approx(X, abs=1e-9 * Lt)
+        assert z1 + z2 + (D1 + D3) * sa == pytest.approx(Z, abs=1e-9 * Lt)
+        assert math.hypot(sol.H_A, sol.V_A) == pytest.approx(TA, abs=1e-9 * sol.H)
+        seen[slope > 0.0, cb * ca >= abs(sa)] += 1
+    assert seen[True, True] >= 5 and seen[False, True] >= 5 and seen[True, False] >= 1, seen
+
+
+def test_lifted_tent_on_sloped_friction_seabed_closes_with_the_shot_line():
+    # seeded: three segments, a buoy at one connection, slope +-15 deg, cb in [0.3, 1.5] (the
+    # tent needs friction that takes the tension to zero before the buoy). Shoot the fairlead
+    # forces to the touchdown, lie with friction to the anchor (zero tension: held, unstretched),
+    # except the tent: two vertical legs from the buoy to the seabed, zero tension at the feet, of
+    # equal height l + w l^2 / (2 EA) and together as heavy as the buoy's lift (net weight zero)
+    rng = random.Random(51)
+    seen: Counter = Counter()
+    for _ in range(100):
+        slope, cb = rng.uniform(-15.0, 15.0), rng.uniform(0.3, 1.5)
+        a = math.radians(slope)
+        ca, sa, t = math.cos(a), math.sin(a), math.tan(a)
+        segs = [(rng.uniform(300.0, 800.0), rng.uniform(300.0, 2000.0), 10.0 ** rng.uniform(8.0, 9.5))
+                for _ in range(3)]
+        j = rng.choice([0, 1])
+        P = [0.0, 0.0]
+        P[j] = -rng.uniform(0.02, 0.3) * segs[j][1] * segs[j][0]
+        Lt = sum(s[0] for s in segs)
+        X = rng.uniform(0.5, 0.9) * Lt * ca
+        Z = X * t + rng.uniform(0.02, 0.3) * Lt
+        try:
+            sol = cs.solve(_line(segs, cb, slope, P), X, Z)
+        except cs.NotCovered:
+            continue
+        if sol.branch != "touchdown, lifted tent":
+            continue
+        x1, z1, s_td = _down(segs, P, Lt, sol.V, sol.H, sol.H * t)
+        D, _ = _lie(segs, P, s_td, 0.0, sol.H / ca, slope, cb)
+        (_, wb, EAb), (_, wt, EAt) = segs[j], segs[j + 1]
+        lb = brentq(_leg_difference, 0.0, -P[j] / wb, args=(-P[j], wb, EAb, wt, EAt), xtol=1e-12)
+        D -= lb + (-P[j] - wb * lb) / wt                  # the legs stand, they do not lie
+        assert x1 + D * ca == pytest.approx(X, abs=1e-9 * Lt)
+        assert z1 + D * sa == pytest.approx(Z, abs=1e-9 * Lt)
+        assert sol.H_A == 0.0 and sol.V_A == 0.0
+        seen[slope > 0.0] += 1
+    assert seen[True] >= 2 and seen[False] >= 4, seen
+
+
+def _leg_difference(lb, B, wb, EAb, wt, EAt):
+    # height of the tent's leg below the buoy minus the one above, the legs weighing B together
+    lt = (B - wb * lb) / wt
+    return lb + wb * lb * lb / (2.0 * EAb) - (lt + wt * lt * lt / (2.0 * EAt))
