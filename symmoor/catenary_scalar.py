@@ -1037,11 +1037,20 @@ def _no_equilibrium(line: Line, it, X=None, Z=None):
     jump = _tent_arch_jump(line, X, Z) if X is not None else None
     if jump is not None:
         return jump
-    why = [f"no equilibrium found ({it} Newton iterations)"]
+    why = [f"no equilibrium found among the configurations the solver covers ({it} Newton iterations)"]
     if line.sa != 0.0 and not line.held:
         why.append(f"on this {line.slope_deg:g} deg seabed with friction {line.cbe:g} < tan(slope) a slack "
                    "part of the line would slide, which is not covered")
-    if line.lift and line.ha > 0.0:
+    back = getattr(line, "mirrored", False)      # solved from the fairlead of a higher anchor
+    clump = _clump_before_buoyant(line) if line.lift and (line.ha > 0.0 or back) else None
+    if clump is not None:
+        why.append(f"not covered: with a raised anchor and the clump weight at connection {clump[0]} "
+                   f"between the anchor and {clump[1]}, the line may rest on the seabed at the "
+                   f"clump, the anchor's hang coming down to it, with an arch over the buoyant element "
+                   f"beyond it (an energy minimisation of the chain shows this shape for such lines, "
+                   f"docs/catenary.md); a raised anchor's hang touching down at a clump next to an arch "
+                   f"is not covered")
+    elif line.lift and line.ha > 0.0:
         why.append("with a raised anchor (U-shape) the solver covers arches lifted by a buoy or buoyant "
                    "segment off the seabed contact, not a buoyant element in the anchor's hanging part "
                    "or this configuration")
@@ -1144,6 +1153,36 @@ def solve(line: Line, X, Z, max_strain=0.25, guess=None) -> Solution:
     return sol
 
 
+def _buoyant_index(line: Line):
+    """Index of the first buoyant element from the anchor: segment ``k`` (w < 0) or the buoy at
+    connection ``k + 1`` (P < 0); ``None`` if there is none."""
+    return next((i for i in range(line.n) if line.w[i] < 0.0 or (i < line.n - 1 and line.P[i] < 0.0)),
+                None)
+
+
+def _buoyant_name(line: Line, k):
+    """The buoyant element ``k`` of ``_buoyant_index`` as the user numbers it."""
+    n, back = line.n, getattr(line, "mirrored", False)
+    if line.w[k] < 0.0:
+        return f"the buoyant segment {n - k if back else k + 1}"
+    return f"the buoy at connection {n - 1 - k if back else k + 1}"
+
+
+def _clump_before_buoyant(line: Line):
+    """In the user's line (numbered from its anchor also when ``line`` is the reversed copy), a
+    clump weight between the anchor and the first buoyant element: (its connection number, the
+    buoyant element's name), or ``None``."""
+    back = getattr(line, "mirrored", False)
+    w = line.w[::-1] if back else line.w
+    P = line.P[::-1] if back else line.P
+    k = next((i for i in range(line.n) if w[i] < 0.0 or (i < line.n - 1 and P[i] < 0.0)), None)
+    j = next((i for i in range(k) if P[i] > 0.0), None) if k is not None else None
+    if j is None or k is None:
+        return None
+    what = f"the buoyant segment {k + 1}" if w[k] < 0.0 else f"the buoy at connection {k + 1}"
+    return j + 1, what
+
+
 def _below_text(line: Line, sol: Solution, j, l):
     """Message for a suspended piece (segment ``j``, ``l`` of it) ending below the seabed. With a
     raised anchor, a clump and a buoyant element, where that end is a clump weight, the message
@@ -1153,16 +1192,12 @@ def _below_text(line: Line, sol: Solution, j, l):
     k = None
     if (line.ha > 0.0 and "arch" in sol.branch and j < line.n - 1
             and abs(S[j] + l - S[j + 1]) <= 1e-9 * line.Lt and line.P[j] > 0.0):
-        k = next((i for i in range(line.n) if line.w[i] < 0.0 or (i < line.n - 1 and line.P[i] < 0.0)),
-                 None)
+        k = _buoyant_index(line)
     if k is None:
         return "the line would pass below the seabed (two contact stretches are not covered)"
     n, back = line.n, getattr(line, "mirrored", False)       # connection numbers of the user's line
     clump = n - 1 - j if back else j + 1
-    if line.w[k] < 0.0:
-        what = f"the buoyant segment {n - k if back else k + 1}"
-    else:
-        what = f"the buoy at connection {n - 1 - k if back else k + 1}"
+    what = _buoyant_name(line, k)
     if sol.branch.endswith("arch from the anchor"):
         return (f"not covered: the raised anchor's hanging part would come down onto the seabed at "
                 f"(or just before) the clump weight at connection {clump}, resting there, with an arch "

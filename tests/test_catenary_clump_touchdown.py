@@ -25,6 +25,16 @@ ARCH = ([546.333299189111, 158.55578460388546, 913.4668886477875],
         [1140.9853906771536, 1242.6323934049346, 1096.714589381052], 1061088799.7378161,
         [139563.70917053823, -454333.8938482874], 114.15734299086824, 1542.4633715055252, -42.89643430179645)
 
+# two more from the same kind of sample (seed 1 of 60) that the solver's Newton iteration does not
+# converge for; the energy minimum has the same shape (studies test below), so "no equilibrium
+# found" alone would be wrong: the refusal names the configuration. Fairlead above / below the anchor.
+STALL_UP = ([116.24986909530169, 29.738064194743803, 232.19027384983113],
+            [772.0559523235838, 983.890055244868, 982.4340980537464], 787698075.0853496,
+            [63571.13413425044, -61113.004834159736], 33.129109563686576, 349.55230512131703, 47.17811545770363)
+STALL_DOWN = ([322.4352176197269, 115.08915932913065, 565.758385576487],
+              [2154.3950260631887, 1676.95519563997, 1930.0605884822926], 993983698.5627005,
+              [750126.2361626878, -516462.98831533873], 99.7173784327353, 988.0131762404234, -79.10295355835068)
+
 
 def _refusal(case):
     L, w, EA, P, ha, X, Z = case
@@ -53,6 +63,18 @@ def test_arch_leaving_at_the_clump_is_named():
     assert "the arch over the buoy at connection 2 would leave the seabed at the clump weight at " \
            "connection 1" in msg
     assert "the line would pass below the seabed" not in msg and "no equilibrium" not in msg
+
+
+@pytest.mark.parametrize("case", [STALL_UP, STALL_DOWN], ids=["up", "down"])
+def test_stalled_newton_names_the_clump_configuration(case):
+    """Newton stops without converging; the refusal does not claim that no equilibrium exists but
+    names the uncovered configuration with the connections numbered from the anchor (also when
+    solved from the fairlead end, "down")."""
+    msg = _refusal(case)
+    assert "no equilibrium found among the configurations the solver covers" in msg
+    assert "with a raised anchor and the clump weight at connection 1 between the anchor and the " \
+           "buoy at connection 2, the line may rest on the seabed at the clump" in msg
+    assert "not a buoyant element in the anchor's hanging part" not in msg
 
 
 def _energy_minimum(case, per=400, soft=0.1):
@@ -101,7 +123,7 @@ def _energy_minimum(case, per=400, soft=0.1):
 
 
 @pytest.mark.studies
-@pytest.mark.parametrize("case", [HANG, ARCH], ids=["hang", "arch"])
+@pytest.mark.parametrize("case", [HANG, ARCH, STALL_UP, STALL_DOWN], ids=["hang", "arch", "stall-up", "stall-down"])
 def test_energy_minimum_rests_at_the_clump(case):
     """The minimum touches the seabed at the clump, is lifted at the buoy, and lies again on the
     fairlead-side segment: two contacts with an arch between (what the refusals name)."""
