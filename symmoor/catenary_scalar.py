@@ -1048,8 +1048,8 @@ def _no_equilibrium(line: Line, it, X=None, Z=None):
                    f"between the anchor and {clump[1]}, the line may rest on the seabed at the "
                    f"clump, the anchor's hang coming down to it, with an arch over the buoyant element "
                    f"beyond it (an energy minimisation of the chain shows this shape for such lines, "
-                   f"docs/catenary.md); a raised anchor's hang touching down at a clump next to an arch "
-                   f"is not covered")
+                   f"docs/catenary.md); the solver covers it (U-shape, clump contact) but did not "
+                   f"converge to it here")
     elif line.lift and line.ha > 0.0:
         why.append("with a raised anchor (U-shape) the solver covers arches lifted by a buoy or buoyant "
                    "segment off the seabed contact, not a buoyant element in the anchor's hanging part "
@@ -1123,8 +1123,12 @@ def solve(line: Line, X, Z, max_strain=0.25, guess=None) -> Solution:
     line.u_warm = None                  # each solve on its own (a reused line gives the same answer)
     if hB < -tolz:
         raise NotCovered(f"the fairlead is {-hB:.6g} m below the seabed")
-    if line.ha > 0.0 and tolz < hB < line.ha:
-        return _reverse(line, X, Z, hB, max_strain)
+    if line.ha > 0.0 and tolz < hB and not line.mirrored:
+        a = b = False
+        if line.lift:
+            a, b = _clump_first(line.w, line.P), _clump_first(line.w[::-1], line.P[::-1])
+        if (hB < line.ha and not (a and not b)) or (b and not a):
+            return _reverse(line, X, Z, hB, max_strain)
     if hB <= tolz and line.lift and line.ha == 0.0:       # buoyant elements: arches, tents
         sol = _slack(line, X, 0.0)
         if sol is None:
@@ -1151,6 +1155,17 @@ def solve(line: Line, X, Z, max_strain=0.25, guess=None) -> Solution:
     if sol.strain > max_strain:
         raise NotCovered(f"largest strain {sol.strain:.3g} exceeds the limit {max_strain:g}")
     return sol
+
+
+def _clump_first(w, P):
+    """A clump weight between the first end and the first buoyant element of the line with
+    segment weights ``w`` and point bodies ``P`` listed from that end? With a raised anchor such
+    a line is solved from the end where this holds (also when that end is the higher one): its
+    hang may come down onto the seabed at the clump with the arch over the buoyant element beyond
+    it, which seen from the other end would be an arch ending at the resting clump with a kink
+    (not covered)."""
+    k = next((i for i in range(len(w)) if w[i] < 0.0 or (i < len(P) and P[i] < 0.0)), None)
+    return k is not None and any(p > 0.0 for p in P[:k])
 
 
 def _buoyant_index(line: Line):
@@ -1203,11 +1218,12 @@ def _below_text(line: Line, sol: Solution, j, l):
                 f"(or just before) the clump weight at connection {clump}, resting there, with an arch "
                 f"over {what} beyond it; the solver's one piece hung from the anchor over the buoyant "
                 f"element would pass below the seabed at the clump (a raised anchor's hang touching "
-                f"down at a clump next to an arch is not covered)")
+                f"down at a clump next to an arch is covered only where the arch leaves the seabed at "
+                f"the clump)")
     return (f"not covered: the arch over {what} would leave the seabed at the clump weight at "
             f"connection {clump}, the clump partly resting there; with a raised anchor (U-shape) the "
             f"solver's arch leaving the seabed short of the clump would pass below the seabed at it "
-            f"(an arch leaving at a clump is covered only with the anchor on the seabed)")
+            f"(not covered from this end)")
 
 
 def _check_pieces(line: Line, sol: Solution):
@@ -1672,6 +1688,14 @@ def _solve_arch(line, core_top, T0, gT0, s_top, g_top, flags, want_pieces, to_an
     r = _arch(line, s, T0, gT0, s_top, g_top, flags, want_pieces, to_anchor)
     if r is None or r["rise"] == math.inf:
         raise NotCovered("no arch over the buoyant element")        # pragma: no cover
+    if abs(r["rise"]) > 1e-9 * line.Lt:
+        # the rise jumps where the arch's end passes a clump weight (carried just above it, lying
+        # just below): the arch would end at the clump with a kink, the clump partly resting
+        S = _prefix(line)
+        c = min(range(1, line.n), key=lambda j: abs(S[j] - s))
+        raise NotCovered(f"not covered: the arch over the buoyant element would end at the clump weight at "
+                         f"connection {line.n - c if line.mirrored else c} with a kink (the clump partly "
+                         f"resting at the arch's fairlead-side end)")
     m = len(gT0)
     c = r["grise"][m]
     ds = [-r["grise"][i] / c for i in range(m)]
@@ -1690,6 +1714,8 @@ def branch_name(line, base):
     last forward evaluation)."""
     if line.arch_clipped:
         return base + ", arch from the anchor"
+    if getattr(line, "clump_contact", False):      # raised anchor's hang down onto a resting clump
+        return base + ", clump contact, lifted arch"
     return base + (", lifted arch" if line.arches else "") + (", lifted tent" if line.tents else "")
 
 
@@ -1798,11 +1824,13 @@ def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
     blocks = [sp] if want else []   # pieces from the fairlead side, each block in anchor order
     arches = tents = 0
     r = None
+    rest = None                     # (connection, resting weight) of a clump the last arch left at
+    line.clump_contact = False
     HA = VA = None
     while True:
         core = _first_buoyant(line, s_top)
         if core is None and line.ha > 0.0:       # U-shape: lift-off to the raised anchor's hang
-            u = _u_hang(line, T, gT, s_top, g_top, flags, want)
+            u = _u_hang(line, T, gT, s_top, g_top, flags, want, rest)
             if u is None:
                 raise NotCovered("the raised anchor's hanging part of a U-shaped line would reach "
                                  "past its seabed contact (no contact left)")
@@ -1815,6 +1843,10 @@ def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
             HA, VA, gHA, gVA = u["HA"], u["VA"], u["gHA"], u["gVA"]
             dh = u["d_ha"]
             line.d_ha = (dh[1] + ca * dh[0], dh[2] + sa * dh[0], dh[3], dh[4])
+            if u["part"] is not None:  # the hang comes down onto the seabed at the resting clump
+                line.clump_contact = True
+                if want:
+                    blocks[-1] = [("clump", rest[0], rest[1] - u["part"])]
             if want:
                 blocks.append(u["bed_pieces"])
                 blocks.append(u["hang_pieces"])
@@ -1846,7 +1878,7 @@ def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
             raise NotCovered(f"the clump weight at connection {r['rest'][0] + 1}, where an arch leaves the "
                              "seabed, would take all the seabed tension below it (not covered)")
         if line.ha > 0.0 and (r["clipped"] or (_first_buoyant(line, r["s_lo"]) is None and _u_hang(
-                line, r["T_lo"], r["gT_lo"], r["s_lo"], r["gs_lo"], set(), False) is None)):
+                line, r["T_lo"], r["gT_lo"], r["s_lo"], r["gs_lo"], set(), False, r["rest"]) is None)):
             # the raised anchor's hang reaches the arch: one suspended piece from the anchor
             r = _solve_arch(line, core, T, gT, s_top, g_top, flags, want, to_anchor=True)
             line.d_ha = _arch_d_ha(line, r)
@@ -1867,6 +1899,7 @@ def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
             break
         T, gT = r["T_lo"], r["gT_lo"]
         s_top, g_top = r["s_lo"], r["gs_lo"]
+        rest = r["rest"]
     line.arches, line.tents = arches, tents
     line.arch_clipped = arches > 0 and not tents and r["clipped"]
     if want:
@@ -2072,11 +2105,18 @@ def fwd_u_lift(line, H, VB, Vt, VA, pieces, flags):
     return _walk(line, H, VB, Vt, td, pieces, flags)
 
 
-def _u_hang(line, T, gT, s_top, g_top, flags, want):
+def _u_hang(line, T, gT, s_top, g_top, flags, want, rest=None):
     """Lift-off of the raised anchor's hanging part below a seabed run starting at arc ``s_top``
     (tension ``T``, no buoyant element below): bracketed Newton on the weight ``u`` of the hang
     (as in ``Line._u_shape``), gradients reduced to the caller's unknowns by implicit
-    differentiation; ``d_ha`` the derivatives of (D, x, z, HA, VA) w.r.t. the anchor height."""
+    differentiation; ``d_ha`` the derivatives of (D, x, z, HA, VA) w.r.t. the anchor height.
+
+    ``rest = (c, R)``: ``s_top`` is the clump weight at connection ``c`` where an arch leaves the
+    seabed, ``R`` of it resting there (``T`` already net of it). The hang may then come down onto
+    the seabed exactly at the clump with a kink, carrying ``part`` of ``R`` (``R - part`` stays
+    on the seabed, between 0 and the clump's weight): ``u`` runs up to the weight of the line
+    below plus ``R``; with ``part = 0`` it is the hang lifting off tangentially at the clump, with
+    ``part = R`` the clump just lifts (the caller's piece from the anchor over the arch)."""
     S = _prefix(line)
     w, P, L, ca, sa, t = line.w, line.P, line.L, line.ca, line.sa, line.t
     jt = next(j for j in range(line.n) if S[j] < s_top <= S[j + 1]) if s_top > 0.0 else 0
@@ -2084,15 +2124,20 @@ def _u_hang(line, T, gT, s_top, g_top, flags, want):
         if w[j] <= 0.0:
             raise NotCovered(f"segment {j + 1} (w <= 0) between the anchor and the seabed contact")
     umax = sum(w[j] * L[j] + P[j] for j in range(jt)) + w[jt] * (s_top - S[jt])
+    extra = rest[1] if rest is not None and rest[0] == jt and s_top == S[jt + 1] else 0.0
     m = len(gT)
     e_u = [0.0] * m + [1.0]
     z0 = [0.0] * (m + 1)
 
     def at(u, pieces):
         rem, conn, part = u, None, 0.0
+        on_top = False
         for j in range(jt + 1):
             top = min(S[j + 1], s_top)
             wl = w[j] * (top - S[j])
+            if j == jt and extra > 0.0 and rem > wl:        # kink at the resting clump (s_top)
+                s_a, ds, conn, part, on_top = s_top, 0.0, jt, rem - wl, True
+                break
             if rem <= wl or j == jt:
                 s_a, ds = S[j] + min(rem / w[j], top - S[j]), 1.0 / w[j]
                 break
@@ -2104,8 +2149,8 @@ def _u_hang(line, T, gT, s_top, g_top, flags, want):
         bp = [] if pieces else None
         D, gD, Tlo, gTlo = line._bed(T, list(gT) + [0.0], _bed_items(
             line, _range(line, s_a, [0.0] * m + [ds], s_top, list(g_top) + [0.0])), flags, bp)
-        if conn is not None:
-            Tlo = Tlo - (P[conn] - part) * sa
+        if conn is not None:          # along the seabed: the clump's resting part (T net of R)
+            Tlo = Tlo + part * sa if on_top else Tlo - (P[conn] - part) * sa
             gTlo = gTlo[:m] + [gTlo[m] + sa]
         if Tlo <= 0.0:
             raise NotCovered("the tension on the seabed falls to zero inside a U-shaped line on a "
@@ -2119,11 +2164,14 @@ def _u_hang(line, T, gT, s_top, g_top, flags, want):
         xa, gxa, za, gza = line._susp(HA, gHA, items, hp)
         r = dict(D=D, gD=gD, x=xa, gx=gxa, z=za, gz=gza, HA=HA, gHA=gHA, VA=VA, gVA=gVA,
                  rho=t * xa - za, grho=[t * a - b for a, b in zip(gxa, gza)])
+        r["part"] = part if on_top else None
         if pieces:
             r["hang_pieces"] = hp
-            r["bed_pieces"] = ([("clump", conn, P[conn] - part)] if conn is not None else []) + bp[::-1]
+            r["bed_pieces"] = ([("clump", conn, P[conn] - part)] if conn is not None and not on_top
+                               else []) + bp[::-1]
         return r
     ha = line.ha
+    umax += extra
     if at(umax, False)["rho"] < ha:
         return None                 # the hang would reach into the arch above (caller decides)
     lo, hi = 0.0, umax

@@ -38,3 +38,138 @@ def fsolve_mean_offset(parts, hull) -> np.ndarray:
 def static_tensions(parts, q) -> list[float]:
     """Every line's static-table tension [N] at the pose ``q``."""
     return [float(t.tension(*parts.case.mooring.span(t.spec, q))) for t in parts.tables]
+
+
+DEBUG = False
+
+
+def chain_equilibrium(L, w, EA, P, anchor_height, X, Z, links=800, tol=1e-8, slope_deg=0.0):
+    """Static equilibrium of the discretised elastic chain over a frictionless seabed.
+
+    An independent reference for :mod:`symmoor.catenary` (no code of it): segments ``L``, ``w``,
+    ``EA`` [m, N/m, N] from the anchor with point bodies ``P`` [N, + down] at the connections;
+    the anchor at height ``anchor_height`` above the seabed, the fairlead at ``(X, Z)`` from it;
+    the seabed rises by ``slope_deg`` toward the fairlead.
+    About ``links`` straight elastic links (equal within a segment), their weight lumped half on
+    each end node, the point bodies on the connection nodes. The links carry tension only
+    (``k max(d - l0, 0)``, a chain cannot push) and the seabed is a stiff penalty spring on the
+    nodes below it, so the total energy is convex in the node positions: damped Newton on it with
+    the banded Cholesky of the Hessian converges to the one minimum. Returns ``dict(x, z, s,
+    H_fairlead, V_fairlead, H_anchor, V_anchor, reaction, conn, tension_min)``: node positions
+    (height above the seabed's point below the anchor), arc length from the anchor, end forces in ``symmoor.catenary``'s
+    convention (the line's tension components at its ends, taking each end node's lumped weight
+    into the line), the seabed reaction per node [N], the node index of each connection and the
+    least link tension (> 0: no link went slack, so the tension-only model is the chain)."""
+    from scipy.linalg import LinAlgError, solveh_banded
+
+    ha, hB = anchor_height, Z + anchor_height
+    ca, sa = np.cos(np.radians(slope_deg)), np.sin(np.radians(slope_deg))
+    l0, wl, kk, conn = [], [], [], []
+    for j in range(len(L)):
+        m = max(2, round(links * L[j] / sum(L)))
+        l0 += [L[j] / m] * m
+        wl += [w[j] * L[j] / m] * m
+        kk += [EA[j] / (L[j] / m)] * m
+        conn.append(len(l0))
+    l0, wl, kk = np.array(l0), np.array(wl), np.array(kk)
+    n = len(l0)                              # links; nodes 0..n, 0 and n fixed
+    load = np.zeros(n + 1)
+    load[:-1] += wl / 2
+    load[1:] += wl / 2
+    for c, p in zip(conn[:-1], P):
+        load[c] += p
+    scale = np.abs(load).sum()
+    s = np.concatenate([[0.0], np.cumsum(l0)])
+    S = s[-1]
+    xs = s / S * X
+    chord = ha + (hB - ha) * s / S
+    bump = 4.0 * (s / S) * (1.0 - s / S)
+    lo, hi = 0.0, S                          # initial sag: total length 0.1 % above the line's
+    for _ in range(100):
+        sag = 0.5 * (lo + hi)
+        zz = chord - sag * bump
+        if np.hypot(np.diff(xs), np.diff(zz)).sum() < 1.001 * S:
+            lo = sag
+        else:
+            hi = sag
+    v = np.column_stack([xs, chord - hi * bump])[1:-1].ravel()
+
+    def parts(v):
+        p = np.vstack([[0.0, ha], v.reshape(-1, 2), [X, hB]])
+        d = np.diff(p, axis=0)
+        dl = np.hypot(d[:, 0], d[:, 1])
+        e = np.maximum(dl - l0, 0.0)
+        pen = np.minimum(p[:, 1] * ca - p[:, 0] * sa, 0.0)      # distance above the seabed
+        E = 0.5 * np.sum(kk * e * e) + np.sum(load * p[:, 1]) + 0.5 * kc * np.sum(pen * pen)
+        f = kk * e                           # link tensions
+        fv = (f / dl)[:, None] * d           # force of link i pulling node i toward node i+1
+        g = np.zeros((n + 1, 2))
+        g[:-1] -= fv
+        g[1:] += fv
+        g[:, 1] += load + kc * pen * ca
+        g[:, 0] -= kc * pen * sa
+        return E, g[1:-1].ravel(), p, d, dl, e, f, fv
+
+    def hessian(p, d, dl, e, f):
+        u = d / dl[:, None]
+        Kl = np.where((e > 0.0)[:, None, None], kk[:, None, None] * u[:, :, None] * u[:, None, :], 0.0)
+        Kl += (f / dl)[:, None, None] * (np.eye(2) - u[:, :, None] * u[:, None, :])
+        N = 2 * (n - 1)
+        ab = np.zeros((4, N))                # upper banded storage, 3 super-diagonals
+        diag = np.zeros((n + 1, 2, 2))
+        diag[:-1] += Kl
+        diag[1:] += Kl
+        on = kc * (p[:, 1] * ca - p[:, 0] * sa < 0.0)
+        diag[:, 0, 0] += on * sa * sa
+        diag[:, 0, 1] -= on * sa * ca
+        diag[:, 1, 0] -= on * sa * ca
+        diag[:, 1, 1] += on * ca * ca
+        D = diag[1:-1]
+        ab[3, 0::2] = D[:, 0, 0]
+        ab[3, 1::2] = D[:, 1, 1]
+        ab[2, 1::2] = D[:, 0, 1]             # (2i, 2i+1)
+        off = -Kl[1:-1]                      # coupling node i (1..n-2) to node i+1
+        # entries (2i, 2i+2), (2i+1, 2i+3): offset 2; (2i+1, 2i+2): offset 1; (2i, 2i+3): offset 3
+        ab[1, 2::2] = off[:, 0, 0]
+        ab[1, 3::2] = off[:, 1, 1]
+        ab[2, 2::2] = off[:, 1, 0]
+        ab[0, 3::2] = off[:, 0, 1]
+        return ab
+
+    k_full = kk
+    for soft in (1e-2, 1e-1, 1.0):                 # continuation in the stiffness, warm-started
+        kk = soft * k_full
+        kc = 10.0 * kk.max()                 # seabed penalty: penetration ~ R / kc, micrometres
+        E, g, p, d, dl, e, f, fv = parts(v)
+        mu = 0.0
+        for it in range(500):
+            if np.abs(g).max() <= (tol if soft == 1.0 else 1e-6) * scale:
+                break
+            if DEBUG:
+                print(soft, it, E, np.abs(g).max(), mu)
+            ab = hessian(p, d, dl, e, f)
+            while True:
+                a = ab.copy()
+                a[3] += mu * (1.0 + np.abs(ab[3]))
+                try:
+                    step = -solveh_banded(a, g)
+                    break
+                except LinAlgError:
+                    mu = max(10.0 * mu, 1e-12)
+            t = 1.0
+            while True:
+                En, gn, pn, dn, dln, en, fn, fvn = parts(v + t * step)
+                if En <= E + 1e-4 * t * g @ step or t < 1e-12:
+                    break
+                t *= 0.5
+            if t < 1e-12 and np.abs(g).max() <= 1e3 * tol * scale:
+                break                        # at the rounding level of the stiff links
+            v = v + t * step
+            E, g, p, d, dl, e, f, fv = En, gn, pn, dn, dln, en, fn, fvn
+            mu = mu * 0.1 if t == 1.0 else max(10.0 * mu, 1e-12)
+        else:
+            raise RuntimeError("chain_equilibrium: Newton did not converge")
+    reaction = -kc * np.minimum(p[:, 1] * ca - p[:, 0] * sa, 0.0)     # normal to the seabed
+    return dict(x=p[:, 0], z=p[:, 1], s=s, conn=conn[:-1], reaction=reaction, tension_min=f.min(),
+                H_fairlead=fv[-1, 0], V_fairlead=fv[-1, 1] + load[-1],
+                H_anchor=fv[0, 0], V_anchor=fv[0, 1] - load[0])

@@ -1,21 +1,29 @@
-"""A raised anchor with a clump weight and a buoy, nearly taut: the line comes down onto the seabed
-at the clump (the anchor's hang touching down there, or an arch over the buoy leaving the seabed
-at the clump), which the U-shape solver does not cover; the refusal names that configuration and
-no longer says "the line would pass below the seabed".
+"""A raised anchor with a clump weight between the anchor and a buoy, nearly taut: the anchor's
+hang comes down onto the seabed at the clump (with a kink: the clump rests there as a point
+contact carrying part of its weight) and an arch over the buoy follows (``U-shape, clump contact,
+lifted arch``), or a lying stretch reaches the clump, where the arch leaves the seabed
+(``U-shape, lifted arch``), also with the fairlead below the anchor.
 
-The two lines are from 200 seeded raised-anchor chain / clump / chain / buoy / chain lines
-(anchor 2-10 % of the length up, spans 93-100 % of the reach). Their shape was found by an
-independent energy minimisation of the discretised elastic chain with z >= 0 on the nodes
-(frictionless seabed, as the model has with a raised anchor): see ``test_energy_minimum_rests_at_
-the_clump`` (studies)."""
+The reference is independent of the solver: :func:`oracles.chain_equilibrium`, the equilibrium
+of the discretised elastic chain over a frictionless seabed (convex energy of tension-only
+links, the seabed a penalty spring, damped Newton), at 400 and 800 links, Richardson-extrapolated
+(its discretisation error falls as h^2: 1.6e-5, 4.0e-6, 0.9e-6 of T at 400 / 800 / 1600 links on
+the first line). The lines are from seeded raised-anchor chain / clump / chain / buoy / chain
+samples (anchor 2-10 % of the length up, spans 93-100 % of the reach) that the solver refused
+before (the first two: "not covered: ...", the other two: Newton stalled). Closure of the
+returned forces by the sweep's own walk (``tests/test_catenary_sweep.py``), which finds the
+hang's carried part of the clump with its own brentq."""
 
 import math
 
 import numpy as np
 import pytest
+from oracles import chain_equilibrium
 from scipy.optimize import minimize
 
-from symmoor.catenary import CatenaryError, PointBody, solve_line
+from symmoor.catenary import PointBody, solve_line
+from symmoor.catenary_scalar import Line, solve
+from tests.test_catenary_sweep import _implied_lifted
 
 # (L, w, EA, P, anchor height, X, Z); the first: fairlead above the anchor, the second below it
 HANG = ([148.22764550226827, 48.90639178488895, 360.22245399616287],
@@ -24,57 +32,181 @@ HANG = ([148.22764550226827, 48.90639178488895, 360.22245399616287],
 ARCH = ([546.333299189111, 158.55578460388546, 913.4668886477875],
         [1140.9853906771536, 1242.6323934049346, 1096.714589381052], 1061088799.7378161,
         [139563.70917053823, -454333.8938482874], 114.15734299086824, 1542.4633715055252, -42.89643430179645)
-
-# two more from the same kind of sample (seed 1 of 60) that the solver's Newton iteration does not
-# converge for; the energy minimum has the same shape (studies test below), so "no equilibrium
-# found" alone would be wrong: the refusal names the configuration. Fairlead above / below the anchor.
+# two where the Newton iteration stalled before; fairlead above / below the anchor
 STALL_UP = ([116.24986909530169, 29.738064194743803, 232.19027384983113],
             [772.0559523235838, 983.890055244868, 982.4340980537464], 787698075.0853496,
             [63571.13413425044, -61113.004834159736], 33.129109563686576, 349.55230512131703, 47.17811545770363)
 STALL_DOWN = ([322.4352176197269, 115.08915932913065, 565.758385576487],
               [2154.3950260631887, 1676.95519563997, 1930.0605884822926], 993983698.5627005,
               [750126.2361626878, -516462.98831533873], 99.7173784327353, 988.0131762404234, -79.10295355835068)
+# from the 400-line sample of tests/test_catenary_sweep.py (seed 20261218): lines whose span
+# scan crosses the new branch's boundaries
+WIDE = ([363.0267837555279, 78.26860988098346, 1238.44323813765],
+        [1339.248329879781, 1400.4756384142493, 1217.826822157302], 1811991660.7636518,
+        [562104.6409373577, -404358.0866190962], 96.65085170239598, 1581.4815732530706, 209.85578564115605)
+LIFT = ([266.9294230978473, 77.50323805305993, 875.9301278582793],
+        [671.7134718324604, 525.3268603048723, 660.0355170469455], 1879330716.3803012,
+        [101123.81901755957, -90538.59504833724], 64.78939267031664, 1179.2366307856282, 71.52860243609963)
+
+CONTACT = "U-shape, clump contact, lifted arch"
+CASES = [(HANG, CONTACT), (ARCH, "U-shape, lifted arch"), (STALL_UP, CONTACT), (STALL_DOWN, CONTACT)]
+IDS = ["hang", "arch", "stall-up", "stall-down"]
 
 
-def _refusal(case):
-    L, w, EA, P, ha, X, Z = case
+def _items(case):
+    L, w, EA, P = case[:4]
     items = []
     for i in range(3):
         items.append({"length": L[i], "w": w[i], "EA": EA})
         if i < 2:
             items.append(PointBody(P[i]))
-    with pytest.raises(CatenaryError) as err:
-        solve_line(items, X, Z, 0.0, anchor_height=ha, n_points=2)
-    return str(err.value)
+    return items
 
 
-def test_hang_touching_down_at_the_clump_is_named():
-    msg = _refusal(HANG)
-    assert "hanging part would come down onto the seabed at (or just before) the clump weight at " \
-           "connection 1" in msg
-    assert "arch over the buoy at connection 2" in msg
-    assert "the line would pass below the seabed" not in msg and "no equilibrium" not in msg
+def _solve(case, X=None, Z=None):
+    L, w, EA, P, ha, X0, Z0 = case
+    return solve_line(_items(case), X0 if X is None else X, Z0 if Z is None else Z, 0.0, anchor_height=ha,
+                      n_points=2)
 
 
-def test_arch_leaving_at_the_clump_is_named():
-    """Fairlead below the anchor (solved from the fairlead end): the connections are still
-    numbered from the anchor."""
-    msg = _refusal(ARCH)
-    assert "the arch over the buoy at connection 2 would leave the seabed at the clump weight at " \
-           "connection 1" in msg
-    assert "the line would pass below the seabed" not in msg and "no equilibrium" not in msg
+def _contacts(case):
+    """The solver's contacts with the seabed as arcs from the anchor, touching ones merged, and
+    the resting part of the clump."""
+    L, w, EA, P, ha, X, Z = case
+    sol = solve(Line(L, w, [EA] * 3, P, 0.0, ha, 0.0), X, Z)
+    assert sol.pieces[0] != "reversed"        # solved from the anchor (the clump's side)
+    s, out, rest = 0.0, [], None
+    for p in sol.pieces:
+        if p[0] in ("susp", "bed"):
+            if p[0] == "bed":
+                out.append([s, s + p[2]])
+            s += p[2]
+        elif p[0] == "clump":
+            out.append([s, s])
+            rest = p[2]
+    merged = [out[0]]
+    for a, b in out[1:]:
+        if a - merged[-1][1] <= 1e-9 * s:
+            merged[-1][1] = b
+        else:
+            merged.append([a, b])
+    return merged, rest
 
 
-@pytest.mark.parametrize("case", [STALL_UP, STALL_DOWN], ids=["up", "down"])
-def test_stalled_newton_names_the_clump_configuration(case):
-    """Newton stops without converging; the refusal does not claim that no equilibrium exists but
-    names the uncovered configuration with the connections numbered from the anchor (also when
-    solved from the fairlead end, "down")."""
-    msg = _refusal(case)
-    assert "no equilibrium found among the configurations the solver covers" in msg
-    assert "with a raised anchor and the clump weight at connection 1 between the anchor and the " \
-           "buoy at connection 2, the line may rest on the seabed at the clump" in msg
-    assert "not a buoyant element in the anchor's hanging part" not in msg
+def _oracle_runs(o):
+    on = o["reaction"] > 0.0
+    runs, i = [], 0
+    while i < len(on):
+        if on[i]:
+            j = i
+            while j + 1 < len(on) and on[j + 1]:
+                j += 1
+            runs.append([o["s"][i], o["s"][j]])
+            i = j + 1
+        else:
+            i += 1
+    return runs
+
+
+@pytest.mark.parametrize("case, branch", CASES, ids=IDS)
+def test_example_lines_solve_as_the_chain_equilibrium(case, branch):
+    """End forces within 2e-5 of T of the extrapolated discrete chain (its own error is below
+    3e-6 here); the same contacts (the clump and the stretch on the fairlead-side segment; in the
+    "arch" line also a stretch lying up to the clump) within two links; the clump's seabed
+    reaction; closure of the returned forces within 1e-6 of the length."""
+    L, w, EA, P, ha, X, Z = case
+    r = _solve(case)
+    assert r.branch == branch
+    o1 = chain_equilibrium(L, w, [EA] * 3, P, ha, X, Z, links=400)
+    o2 = chain_equilibrium(L, w, [EA] * 3, P, ha, X, Z, links=800)
+    assert o2["tension_min"] > 0.0                          # no slack link: the chain model holds
+    T = math.hypot(r.H_fairlead, r.V_fairlead)
+    for key in ("H_fairlead", "V_fairlead", "H_anchor", "V_anchor"):
+        ref = (4.0 * o2[key] - o1[key]) / 3.0
+        assert abs(getattr(r, key) - ref) <= 2e-5 * T, (key, getattr(r, key), ref)
+    mine, rest = _contacts(case)
+    theirs = _oracle_runs(o2)
+    h = sum(L) / 800
+    assert len(mine) == len(theirs) == 2, (mine, theirs)
+    S1 = L[0]                                                 # the clump's arc
+    assert mine[0][1] == pytest.approx(S1, abs=1e-9) and theirs[0][1] == pytest.approx(S1, abs=1e-6)
+    for a, b in zip(mine, theirs):
+        assert abs(a[0] - b[0]) <= 2 * h and abs(a[1] - b[1]) <= 2 * h, (mine, theirs)
+    assert 0.0 < rest < P[0]
+    if branch == CONTACT:                 # a point contact: the node carries the clump's reaction
+        assert mine[0][0] == mine[0][1] and abs(o2["reaction"][o2["conn"][0]] - rest) <= 1e-4 * P[0]
+    else:                                 # the hang lifts off before the clump, a stretch lies
+        assert mine[0][1] - mine[0][0] > 100.0
+    dX, dZ, HA, VA, grounded = _implied_lifted((L, w, [EA] * 3, P, 0.0, ha, 0.0, X, Z), r)
+    assert math.hypot(dX, dZ) <= 1e-6 * sum(L)
+    assert math.hypot(HA - r.H_anchor, VA - r.V_anchor) <= 1e-6 * T
+    assert grounded == pytest.approx(r.grounded_length, abs=1e-6 * sum(L))
+
+
+def _forces(case, X, Z=None):
+    r = _solve(case, X, Z)
+    return np.array([r.H_fairlead, r.V_fairlead, r.H_anchor, r.V_anchor]), r.branch
+
+
+def _boundary(case, Xa, Xb):
+    """Bisect the span between two branches; forces just either side."""
+    ba = _forces(case, Xa)[1]
+    for _ in range(60):
+        Xm = 0.5 * (Xa + Xb)
+        if _forces(case, Xm)[1] == ba:
+            Xa = Xm
+        else:
+            Xb = Xm
+    return _forces(case, Xa), _forces(case, Xb)
+
+
+@pytest.mark.parametrize("case, Xa, Xb, other", [
+    # the hang's tangent lift-off reaches the clump: a stretch lying before it / the kink
+    (HANG, 512.0, 516.0, "U-shape, lifted arch"),
+    # the arch's stretch lying on the fairlead side shrinks to a point: the plain U-shape with the
+    # clump resting alone (the buoy lifted in the fairlead's suspended part)
+    (HANG, 522.0, 526.0, "U-shape"),
+    # the clump's seabed reaction falls to zero: one piece from the anchor over the buoy
+    (LIFT, 1185.0, 1195.0, "U-shape, arch from the anchor"),
+    # fairlead 200 m above the anchor, a longer line
+    (WIDE, 1560.0, 1580.0, "U-shape, lifted arch"),
+], ids=["lying-stretch", "plain-U", "clump-lifts", "wide"])
+def test_forces_continuous_across_the_clump_contact_boundaries(case, Xa, Xb, other):
+    (fa, ba), (fb, bb) = _boundary(case, Xa, Xb)
+    assert {ba, bb} == {CONTACT, other}
+    assert abs(fa - fb).max() <= 1e-6 * abs(fa).max(), (ba, bb, fa, fb)
+
+
+@pytest.mark.parametrize("case, dX", [(HANG, 0.0), (HANG, -3.0), (ARCH, 0.0), (STALL_UP, 0.0),
+                                      (STALL_DOWN, 0.0), (LIFT, 5.0)],
+                         ids=["hang", "hang-3m", "arch", "stall-up", "stall-down", "lift"])
+def test_clump_contact_stiffness_vs_central_differences(case, dX):
+    X, Z = case[5] + dX, case[6]
+    r = _solve(case, X, Z)
+    d = 1e-4
+    fd = np.empty((2, 2))
+    for j, (dx, dz) in enumerate([(d, 0.0), (0.0, d)]):
+        p = _solve(case, X + dx, Z + dz)
+        m = _solve(case, X - dx, Z - dz)
+        assert p.branch == m.branch == r.branch
+        fd[:, j] = [(p.H_fairlead - m.H_fairlead) / (2 * d), (p.V_fairlead - m.V_fairlead) / (2 * d)]
+    K = r.stiffness
+    assert np.all(np.isfinite(K))
+    assert np.allclose(K, fd, rtol=1e-5, atol=1e-5 * np.abs(K).max()), (r.branch, K, fd)
+
+
+def test_same_line_from_either_end():
+    """The line seen from its fairlead (segments reversed, the fairlead as a raised "anchor"
+    above the seabed, the buoy now before the clump) is solved from the clump's side and gives the
+    same forces, mirrored."""
+    for case in (HANG, ARCH, STALL_UP, STALL_DOWN):
+        L, w, EA, P, ha, X, Z = case
+        r = _solve(case)
+        back = solve_line(_items((L[::-1], w[::-1], EA, P[::-1])), X, -Z, 0.0, anchor_height=Z + ha,
+                          n_points=2)
+        T = math.hypot(r.H_fairlead, r.V_fairlead)
+        assert abs(back.H_fairlead - r.H_anchor) <= 1e-9 * T and abs(back.V_fairlead + r.V_anchor) <= 1e-9 * T
+        assert abs(back.H_anchor - r.H_fairlead) <= 1e-9 * T and abs(back.V_anchor + r.V_fairlead) <= 1e-9 * T
 
 
 def _energy_minimum(case, per=400, soft=0.1):
@@ -123,10 +255,11 @@ def _energy_minimum(case, per=400, soft=0.1):
 
 
 @pytest.mark.studies
-@pytest.mark.parametrize("case", [HANG, ARCH, STALL_UP, STALL_DOWN], ids=["hang", "arch", "stall-up", "stall-down"])
+@pytest.mark.parametrize("case", [HANG, ARCH, STALL_UP, STALL_DOWN], ids=IDS)
 def test_energy_minimum_rests_at_the_clump(case):
-    """The minimum touches the seabed at the clump, is lifted at the buoy, and lies again on the
-    fairlead-side segment: two contacts with an arch between (what the refusals name)."""
+    """A second, generic minimiser (L-BFGS-B with bounds z >= 0, softened chain): the minimum
+    touches the seabed at the clump, is lifted at the buoy, and lies again on the fairlead-side
+    segment: two contacts with an arch between."""
     z, conn = _energy_minimum(case)
     on = z < 1e-6
     assert on[conn[0]] and not on[conn[1]]

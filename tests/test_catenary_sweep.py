@@ -432,26 +432,67 @@ def _implied_lifted(case, r):
     Lt = ln.S[-1]
     H, V = r.H_fairlead, r.V_fairlead
     rate = lambda j: w[j] * (sa + cb * ca)          # noqa: E731
+    extra = 0.0                     # resting part of a clump at `cur` the anchor's hang may carry
     if r.branch.startswith("seabed"):
         cur, T, x, z = Lt, math.hypot(H, V), 0.0, 0.0
     else:                                           # hang from the fairlead to the tangent point
         cands, VV = [], V                           # (V = H tan a; the one on the seabed, below)
-        for j in range(len(L) - 1, -1, -1):
+        for j in range(len(L) - 1, -1, -1):         # (arc, V there, seabed tension, clump rest)
             g = VV - H * t
             if w[j] > 0.0 and (0.0 <= g or not ha) and g <= w[j] * L[j]:
-                cands.append(ln.S[j + 1] - g / w[j])
+                cands.append((ln.S[j + 1] - g / w[j], H * t, H / ca, 0.0))
                 if not ha:
                     break
-            VV -= w[j] * L[j] + (P[j - 1] if j else 0.0)
+            VV -= w[j] * L[j]
+            if j and ha and P[j - 1] > 0.0 and VV - P[j - 1] < H * t <= VV:
+                # down onto a clump with a kink (raised anchor): the line below would lie with
+                # the tension from the balance along the seabed; P - (V - H tan a) rests on it
+                cands.append((ln.S[j], VV, H * ca + (VV - P[j - 1]) * sa, P[j - 1] - (VV - H * t)))
+            VV -= P[j - 1] if j else 0.0
         hB = Z + ha - X * t                         # the fairlead's height above the seabed
 
         def off(c):
-            xc, zc = ln.suspended(H, H * t, c, Lt, t)
+            xc, zc = ln.suspended(H, c[1], c[0], Lt, t)
             return abs(zc - t * xc - hB)
-        cur = min(cands, key=off) if cands else Lt
-        x, z = ln.suspended(H, H * t, cur, Lt, t)
-        T = H / ca
+        cur, V0, T, extra = min(cands, key=off) if cands else (Lt, H * t, H / ca, 0.0)
+        x, z = ln.suspended(H, V0, cur, Lt, t)
     grounded = 0.0
+
+    def u_hang(T, cur, extra, want=False):
+        """The raised anchor's hang below `cur` (seabed tension T there): brentq on the weight u
+        it carries, its lift-off tangential inside a lying segment or with a kink at a clump
+        (carrying q of it; at `cur` q of its resting part `extra`). None: it cannot reach."""
+        spans, u = [], 0.0
+        for j, lo, hi, p in ln.pieces(0.0, cur):
+            if p > 0.0:
+                spans.append((u, u + p, "clump", lo, p))
+                u += p
+            spans.append((u, u + w[j] * (hi - lo), "seg", lo, w[j]))
+            u += w[j] * (hi - lo)
+        if extra > 0.0:
+            spans.append((u, u + extra, "top", cur, extra))
+            u += extra
+
+        def at(uu):
+            u0, u1, kind, lo, c = next((sp for sp in spans if sp[0] <= uu <= sp[1]), spans[-1])
+            if kind == "seg":
+                s_a = lo + (uu - u0) / c
+                d, Tb = ln.bed(T, s_a, cur, rate)
+            elif kind == "clump":               # a lying clump below: p - q of it rests
+                s_a = lo
+                d, Tb = ln.bed(T, s_a, cur, rate)
+                Tb -= (c - (uu - u0)) * sa
+            else:
+                s_a, d, Tb = cur, 0.0, T + (uu - u0) * sa
+            Ha = Tb * ca
+            xh, zh = ln.suspended(Ha, Ha * t - uu, 0.0, s_a, t)
+            return t * xh - zh - ha, Ha, Ha * t - uu, xh, zh, d, s_a
+        if at(u)[0] < 0.0:
+            return None
+        if not want:
+            return True
+        uu = brentq(lambda v: at(v)[0], 0.0, u, xtol=1e-15 * u)
+        return at(uu)[1:]
     D = 0.0
     while True:
         core = ln.buoyant_top(cur)
@@ -461,13 +502,10 @@ def _implied_lifted(case, r):
             xh, zh = ln.suspended(Ha, Ha * t - ln.net(0.0, s), 0.0, s, t)
             return t * xh - zh - ha, Ha, xh, zh
         if core is None and ha > 0.0:             # U-shape: the raised anchor hangs to a lift-off
-            s_a = brentq(lambda s: hang(s)[0], 1e-9 * Lt, cur, xtol=1e-14 * Lt)
-            d = ln.bed(T, s_a, cur, rate)[0]
-            _, Ha, xh, zh = hang(s_a)
+            Ha, VA, xh, zh, d, s_a = u_hang(T, cur, extra, True)
             D += d
             grounded += cur - s_a
-            return (X - x - xh - D * ca, Z - z - zh - D * sa, Ha, Ha * t - ln.net(0.0, s_a),
-                    grounded)
+            return X - x - xh - D * ca, Z - z - zh - D * sa, Ha, VA, grounded
         if core is None:
             d, T = ln.bed(T, 0.0, cur, rate)
             D += d
@@ -508,8 +546,10 @@ def _implied_lifted(case, r):
             s_lo, N0, *rest = ln.lift_off(s_hi)
             # a clump at the lift-off: its resting part loads the seabed below (cb = 0 if raised)
             Tlo = max(Th - rest[0] * (sa + cb * ca), 0.0) if rest else Th
+            # (the anchor's hang may come down onto a clump the arch leaves at, carrying part
+            # of its resting weight)
             merged = ha > 0.0 and ((N0 < 0.0 and not rest) or (ln.buoyant_top(s_lo) is None and
-                                                                hang(s_lo, Tlo, s_lo)[0] < 0.0))
+                                                                u_hang(Tlo, s_lo, rest[0] if rest else 0.0) is None))
         except ValueError:
             merged = ha > 0.0
             if not merged:
@@ -530,7 +570,7 @@ def _implied_lifted(case, r):
         z += za
         if N0 < 0.0 and not rest:                   # the arch reaches the anchor
             return X - x - D * ca, Z - z - D * sa, Ha, Ha * t - N0, grounded
-        cur, T = s_lo, Tlo
+        cur, T, extra = s_lo, Tlo, rest[0] if rest else 0.0
 
 
 def _lifted_sweep(cases, title):
@@ -639,6 +679,31 @@ def _clump_lift_cases(rng, n):
         Z = hB - ha + X * math.tan(math.radians(slope))
         out.append((L, w, EA, P, cb, ha, slope, X, Z))
     return out
+
+
+def _raised_clump_buoy_cases(rng, n):
+    """chain / clump / chain / buoy / chain with a raised anchor (2-10 % of the length up, no
+    friction), flat seabed, the fairlead above or below the anchor, spans 93-100 % of the reach:
+    nearly taut lines whose anchor hang may come down onto the seabed at the clump."""
+    out = []
+    for L, w, EA, P, _, _, _, X, Z in _clump_lift_cases(rng, n):
+        Lt = sum(L)
+        ha = rng.uniform(0.02, 0.1) * Lt
+        X = rng.uniform(0.93, 1.0) * math.sqrt(max(Lt * Lt - (Z - ha) ** 2, 0.0))
+        out.append((L, w, EA, P, 0.0, ha, 0.0, X, Z - ha))
+    return out
+
+
+def test_random_sweep_raised_anchor_clump_buoy():
+    """400 raised-anchor lines with a clump between the anchor and a buoy (seed 20261218): zero
+    refusals (an equilibrium exists for each: the energy minimum of the discretised chain,
+    ``tests/test_catenary_clump_touchdown.py``), closure by the test's own walk, which finds the
+    hang coming down onto the resting clump with its own brentq on the carried part."""
+    cases = _raised_clump_buoy_cases(np.random.default_rng(20261218), 400)
+    counts = _lifted_sweep(cases, "raised anchor, clump between the anchor and a buoy")
+    below = sum(1 for c in cases if c[-1] < 0.0)
+    print(f"  fairlead below the anchor: {below}")
+    assert counts["U-shape, clump contact, lifted arch"] >= 10 and below >= 50
 
 
 def test_random_sweep_arch_at_a_clump():
