@@ -44,7 +44,7 @@ FORCE_NAMES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 FORCING_MARGIN = 10.0
 #: time span of one integrator call [s]; the graph holds a forcing window of this span plus
 #: FORCING_MARGIN, so that its parameter vector does not grow with the run's duration
-CHUNK_SPAN = 50.0
+CHUNK_SPAN = 400.0
 
 
 @dataclass(frozen=True)

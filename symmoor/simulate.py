@@ -295,13 +295,23 @@ def call_chunk(F: ca.Function, dae: Dae, grid: np.ndarray, t_end: float, **args)
 _CACHE: dict = {}
 
 
+def _integrator_key(dae: Dae, rel_grid: np.ndarray, u_mode: str, opts: Mapping) -> tuple:
+    return (id(dae), u_mode, tuple(np.round(rel_grid, 12)), repr(sorted(opts.items())))
+
+
+def cached_integrator(dae: Dae, rel_grid: np.ndarray, u_mode: str, opts: Mapping) -> ca.Function | None:
+    """The chunk integrator of :func:`chunk_integrator` if it was built before, else ``None``."""
+    hit = _CACHE.get(_integrator_key(dae, rel_grid, u_mode, opts))
+    return hit[1] if hit is not None and hit[0] is dae else None
+
+
 def chunk_integrator(dae: Dae, rel_grid: np.ndarray, u_mode: str, opts: Mapping) -> ca.Function:
     """IDAS over the relative grid ``rel_grid`` (starting at 0); the start time is the last
     parameter, so that one integrator serves every chunk of the same shape. Cached."""
-    key = (id(dae), u_mode, tuple(np.round(rel_grid, 12)), repr(sorted(opts.items())))
-    hit = _CACHE.get(key)
-    if hit is not None and hit[0] is dae:
-        return hit[1]
+    key = _integrator_key(dae, rel_grid, u_mode, opts)
+    F = cached_integrator(dae, rel_grid, u_mode, opts)
+    if F is not None:
+        return F
     s = dae.symbols()
     t_loc = ca.MX.sym("t_local")
     t0 = ca.MX.sym("t_start")
@@ -420,15 +430,24 @@ class _OutputBlock:
 
     def __call__(self, X, Z, p, U, t) -> np.ndarray:
         """Outputs ``(n, nout)`` at ``n <= size`` rows (the rest of the block repeats the last)."""
-        n = len(t)
         with self.lock:
-            for a, v in zip(self.args[:2] + self.args[3:], (X, Z, U, np.reshape(t, (n, 1)))):
-                if a.shape[0]:
-                    a[:, :n] = v.T
-                    a[:, n:] = v[-1:].T
-            self.args[2][:] = p
-            self.trigger()
-            return self.res[:, :n].T.copy()
+            self.set_parameters(p)
+            return self.evaluate(X, Z, U, t)
+
+    def set_parameters(self, p) -> None:
+        """Bind the parameter vector ``p`` for the following :meth:`evaluate` calls (hold
+        :attr:`lock` across both)."""
+        self.args[2][:] = p
+
+    def evaluate(self, X, Z, U, t) -> np.ndarray:
+        """Outputs at ``n <= size`` rows with the parameters last set (hold :attr:`lock`)."""
+        n = len(t)
+        for a, v in zip(self.args[:2] + self.args[3:], (X, Z, U, np.reshape(t, (n, 1)))):
+            if a.shape[0]:
+                a[:, :n] = v.T
+                a[:, n:] = v[-1:].T
+        self.trigger()
+        return self.res[:, :n].T.copy()
 
 
 def output_rows(dae: Dae, outputs: Sequence[str] | None) -> list[int] | None:
@@ -489,9 +508,11 @@ def evaluate_outputs(dae: Dae, X: np.ndarray, Z: np.ndarray, p: np.ndarray, U: n
                   ((X, dae.size("x")), (Z, dae.size("z")), (U, dae.size("u"))))
     t = np.asarray(t, float).ravel()
     res = []
-    for j in range(0, n, size):
-        sl = slice(j, min(j + size, n))
-        res.append(ob(Xa[sl], Za[sl], p, Ua[sl], t[sl]))
+    with ob.lock:                   # the parameters are copied once, not once per block
+        ob.set_parameters(p)
+        for j in range(0, n, size):
+            sl = slice(j, min(j + size, n))
+            res.append(ob.evaluate(Xa[sl], Za[sl], Ua[sl], t[sl]))
     return np.vstack(res)
 
 
@@ -522,6 +543,39 @@ def _refine_failed_chunk(err, F, dae, grid, pc, X, Z, out, U, j0, j1, u_mode, op
     sl = slice(j0, j0 + k + 1)
     out[sl] = evaluate_outputs(dae, X[sl], Z[sl], pc, U[sl], sub, rows=rows)
     return j0 + k
+
+
+def _prefix_chunk(dae: Dae, rel: np.ndarray, chunk_steps: int, u_mode: str, opts: Mapping,
+                  windows, pv: np.ndarray, pc: np.ndarray, grid: np.ndarray, x0, z0, u,
+                  t_end: float):
+    """``(result, buffered integrator)`` of the short chunk ``grid`` integrated by the compiled
+    integrator of a full chunk (``chunk_steps`` intervals of the same step) over its whole span,
+    rows past the chunk dropped; ``None`` when there is no such integrator yet, the grid is not
+    uniform, the forcing window does not reach, or that longer integration fails (the caller
+    then integrates the chunk's own shape)."""
+    h = rel[1] - rel[0]
+    full = h * np.arange(chunk_steps + 1)
+    if not np.allclose(rel, full[:len(rel)], rtol=0.0, atol=1e-9 * max(1.0, full[-1])):
+        return None
+    F = cached_integrator(dae, full, u_mode, opts)
+    if F is None:
+        return None
+    try:
+        p_full = windowed(dae, pv, windows, grid[0], grid[0] + full[-1]) if windows is not None else pc
+    except ValueError:
+        return None
+    n = len(rel) - 1
+    u = np.asarray(u, float)
+    if u.size:                      # hold the chunk's last input column over the extra span
+        u = np.hstack([u, np.repeat(u[:, -1:], chunk_steps - n, axis=1)])
+    else:
+        u = np.zeros((u.shape[0], chunk_steps))
+    B = _buffered(F)
+    try:
+        res = call_chunk(B, dae, grid[0] + full, t_end, x0=x0, z0=z0, p=np.r_[p_full, grid[0]], u=u)
+    except SolverError:
+        return None
+    return {k: np.asarray(v)[:, :n] for k, v in res.items()}, B
 
 
 def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndarray | None = None,
@@ -654,22 +708,32 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
                 pc = with_window(pv, grid[0], grid[-1])
             Z[j0] = consistent_z(dae, X[j0], pc, U[j0], t[j0], Z[j0])
         rel = grid - grid[0]
-        key = (len(rel), rel.round(12).tobytes())     # one integrator per chunk shape
-        F = integrators.get(key)
-        if F is None:
-            F = integrators[key] = _buffered(chunk_integrator(dae, rel, u_mode, opts))
-        try:
-            p_t0[:-1] = pc
-            p_t0[-1] = grid[0]
-            res = call_chunk(F, dae, grid, t[-1], x0=X[j0], z0=Z[j0], p=p_t0,
-                             u=chunk_inputs(U, grid, j0, j1, u_mode))
-        except SolverError as err:
-            # the trajectory up to the last good output, for the caller's diagnosis
-            k = _refine_failed_chunk(err, F, dae, grid, pc, X, Z, out, U, j0, j1, u_mode,
-                                     opts, t[-1], rows)
-            err.partial = SimResult(t=t[:k + 1], x=X[:k + 1], z=Z[:k + 1], out=out[:k + 1],
-                                    p=pc, dae=dae, stats=stats, wall_s=wall, outputs=kept)
-            raise
+        short = None
+        if len(rel) - 1 < chunk_steps:
+            # a short chunk (before a switch, at the end) on the grid of a full chunk whose
+            # integrator is compiled: integrate the full span with it and keep the first rows
+            # (IDAS interpolates back to each output), instead of compiling a new shape
+            short = _prefix_chunk(dae, rel, chunk_steps, u_mode, opts, windows, pv, pc, grid,
+                                  X[j0], Z[j0], chunk_inputs(U, grid, j0, j1, u_mode), t[-1])
+        if short is not None:
+            res, F = short
+        else:
+            key = (len(rel), rel.round(12).tobytes())     # one integrator per chunk shape
+            F = integrators.get(key)
+            if F is None:
+                F = integrators[key] = _buffered(chunk_integrator(dae, rel, u_mode, opts))
+            try:
+                p_t0[:-1] = pc
+                p_t0[-1] = grid[0]
+                res = call_chunk(F, dae, grid, t[-1], x0=X[j0], z0=Z[j0], p=p_t0,
+                                 u=chunk_inputs(U, grid, j0, j1, u_mode))
+            except SolverError as err:
+                # the trajectory up to the last good output, for the caller's diagnosis
+                k = _refine_failed_chunk(err, F, dae, grid, pc, X, Z, out, U, j0, j1, u_mode,
+                                         opts, t[-1], rows)
+                err.partial = SimResult(t=t[:k + 1], x=X[:k + 1], z=Z[:k + 1], out=out[:k + 1],
+                                        p=pc, dae=dae, stats=stats, wall_s=wall, outputs=kept)
+                raise
         wall += F.last_s            # the IDAS call alone (no argument copies, no capture)
         st = F.stats()
         if numeric is None:          # the numeric statistics (the same keys at every chunk)

@@ -267,6 +267,38 @@ def test_forced_decay_exact_for_piecewise_inputs(mode):
     assert tol_units(x, other, RTOL, ATOL) > 1e4     # the two modes really differ
 
 
+@pytest.mark.parametrize("mode", ["hold", "linear"])
+def test_short_chunks_reuse_the_full_chunk_integrator(mode):
+    # 23 intervals in chunks of 5: the last chunk (3 intervals) is integrated by the full
+    # chunk's integrator over 5 intervals, its first rows kept, its inputs held past its end;
+    # the result is still the exact piecewise solution, and no integrator of the short shape
+    # is built (one compiled integrator per model serves every chunk)
+    from symmoor.simulate import cached_integrator
+    T, x0 = 1.5, 0.2
+    dae = assemble([decay(T=T, x0=x0, forced=True)])
+    t = 0.25 * np.arange(24)
+    u = np.sin(1.3 * t) + 0.5 * np.cos(3.1 * t)
+    r = simulate(dae, t, u={"b.u": u}, u_mode=mode, rtol=RTOL, atol=ATOL, chunk_steps=5)
+    ref = _forced_reference(t, u, T, x0, mode)
+    assert tol_units(r["b.x"], ref, RTOL, ATOL) <= 5 * (len(t) - 1)
+    opts = {"reltol": RTOL, "abstolv": list(dae.abstol(ATOL)), "calc_ic": True,
+            "max_num_steps": 100000, "print_stats": False, "show_eval_warnings": False}
+    assert cached_integrator(dae, 0.25 * np.arange(6), mode, opts) is not None
+    assert cached_integrator(dae, 0.25 * np.arange(4), mode, opts) is None
+
+
+def test_short_chunk_before_a_switch_reuses_the_full_chunk_integrator():
+    # x' = -x/T with T = 2 -> 0.5 at ts = 1.3 s on a 0.1-s grid in chunks of 5 intervals:
+    # the chunks [1.0, 1.3] and [2.8, 3.0] are short; closed form x0 e^{-t/T1}, then
+    # x(ts) e^{-(t - ts)/T2}
+    T1, T2, ts, x0 = 2.0, 0.5, 1.3, 1.5
+    dae = assemble([decay(T=T1, x0=x0)])
+    t = np.round(0.1 * np.arange(31), 12)
+    r = simulate(dae, t, switches=[Switch(ts, {"b.T": T2})], rtol=RTOL, atol=ATOL, chunk_steps=5)
+    ref = np.where(r.t <= ts, x0 * np.exp(-r.t / T1), x0 * np.exp(-ts / T1) * np.exp(-(r.t - ts) / T2))
+    assert tol_units(r["b.x"], ref, RTOL, ATOL) <= 10
+
+
 def test_inputs_as_full_array_and_shape_error():
     dae = assemble([decay(T=1.0, x0=0.0, forced=True)])
     t = np.linspace(0.0, 2.0, 5)
