@@ -393,12 +393,23 @@ def _buffered(F: ca.Function) -> _Buffered:
 _OUT_CHUNK = 128
 
 
+def _selected_rows(dae: Dae, out: ca.MX, rows: Sequence[int]) -> ca.MX:
+    """``out[rows]`` built from the pieces of the outputs those rows belong to, so that a
+    Function of it computes only these outputs: indexing the whole ``out`` vector would keep
+    every output's graph (and half the work of the run's outputs, the unused ones)."""
+    offsets = [int(o) for o in np.cumsum([0, *dae.sizes["out"]])]
+    scalars: list = []
+    for piece in ca.vertsplit(out, offsets):
+        scalars += ca.vertsplit(piece, 1) if piece.numel() > 1 else [piece]
+    return ca.vertcat(*[scalars[r] for r in rows])
+
+
 class _OutputBlock:
     """``out`` at ``size`` times in one call of one Function, evaluated through a
     ``casadi.FunctionBuffer`` bound to preallocated arrays.
 
     The Function is ``size`` explicit calls of the model's output expression (``f`` inlined,
-    so only what the outputs need is computed) that share ONE parameter input. Neither
+    only the outputs asked for, expanded to SX where it can be) that share ONE parameter input. Neither
     ``Function.map`` with a non-repeated input (it replicates ``p`` ``size`` times in its work
     vector: ~15 us per time at 13,600 parameters) nor a per-call ``Function.__call__`` (work
     vector allocation and DM conversions, ~0.3-1 ms per call) is used.
@@ -409,15 +420,19 @@ class _OutputBlock:
         s = dae.symbols()
         _, _, out = dae.f.call([s["x"], s["z"], s["p"], s["u"], s["t"]], True, False)
         if rows is not None:
-            out = out[list(rows)]
+            out = _selected_rows(dae, out, rows)
         g = ca.Function(f"{dae.name}_out", [s["x"], s["z"], s["p"], s["u"], s["t"]], [out])
+        try:        # scalar (SX) code: about 15 % faster here; the same numbers
+            g = g.expand()
+        except RuntimeError:
+            pass    # a node without SX form (the forcing tables' index look-up): keep MX
         nx, nz, nu = dae.size("x"), dae.size("z"), dae.size("u")
         X, Z, U = (ca.MX.sym(n, m, size) for n, m in (("X", nx), ("Z", nz), ("U", nu)))
         P, T = ca.MX.sym("P", dae.size("p")), ca.MX.sym("T", 1, size)
         cols = [g(X[:, k], Z[:, k], P, U[:, k], T[0, k]) for k in range(size)]
         F = ca.Function(f"{dae.name}_out_block", [X, Z, P, U, T], [ca.horzcat(*cols)],
                         dict(jit_opts or {}))
-        self.size, self.F = size, F
+        self.size, self.F, self.g = size, F, g
         self.args = [np.zeros((nx, size), order="F"), np.zeros((nz, size), order="F"),
                      np.zeros(dae.size("p")), np.zeros((nu, size), order="F"),
                      np.zeros((1, size), order="F")]

@@ -418,6 +418,29 @@ def _output_block_model():
                            values={"x": [1.0, 1.0], "z": 0.0, "u": 0.0, "k": [1.0, 2.0, 3.0]})])
 
 
+def test_an_output_block_computes_only_the_outputs_asked_for():
+    # "cheap" is x, "twice" 2 x; "costly" a chain of 60 sin/cos: the graph of the cheap two must not carry
+    # the chain, as MX (a model whose outputs cannot expand to SX) and in the block's Function
+    # (indexing the whole output vector would keep every output's graph)
+    from symmoor.simulate import _output_block, _selected_rows, output_rows
+    x = sym("c", "x")
+    chain = x
+    for _ in range(30):
+        chain = ca.sin(ca.cos(chain))
+    dae = assemble([Block("c", x={"x": x}, ode={"x": -x},
+                          out={"cheap": x, "costly": chain, "twice": 2 * x}, values={"x": 1.0})])
+    s = dae.symbols()
+    _, _, out = dae.f.call([s["x"], s["z"], s["p"], s["u"], s["t"]], True, False)
+
+    def mx_instructions(names):
+        return ca.Function("g", [s["x"]], [_selected_rows(dae, out, output_rows(dae, names))]).n_instructions()
+
+    cheap = ["c.cheap", "c.twice"]
+    assert mx_instructions(cheap) < 8 < 60 < mx_instructions(["c.cheap", "c.costly"])
+    n_cheap = _output_block(dae, size=1, rows=output_rows(dae, cheap)).g.n_instructions()
+    assert n_cheap < 8, n_cheap
+
+
 @pytest.mark.parametrize("jit", [False, True])
 def test_outputs_in_blocks_match_the_closed_form_at_random_states(jit):
     # evaluate_outputs fills blocks of `size` times (the last block padded) with one shared
