@@ -31,7 +31,10 @@ What is measured (the last printed line is one JSON object of the figures):
   of its last seeds (``symmoor.sweep._TABLES``), so the second heading of a seed reuses
   them: ``overhead_fraction_fresh_tables`` / ``_reused_tables`` split the mean by that
   (``tables_reused_runs`` of the jobs reused), ``tables_fraction`` and
-  ``outputs_and_rest_fraction`` (outputs, statistics, chunk bookkeeping) split the overhead.
+  ``outputs_and_rest_fraction`` (outputs, statistics, chunk bookkeeping) split the overhead,
+  and ``outputs_fraction`` (the model outputs at the output times, ``SimResult.outputs_s``)
+  with ``bookkeeping_fraction`` (everything else: job set-up, parameters and forcing windows,
+  argument copies, statistics, the record) split the second part again.
   The integration time is the IDAS calls alone (``SimResult.wall_s``: the time inside the
   integrator's buffer trigger; argument copies, message capture and outputs are overhead).
 * ``overhead_fraction_example_mix``: the same per-run fractions weighted as in the shipped
@@ -120,6 +123,13 @@ def main() -> int:
     out["tables_fraction"] = sum(t["tables_s"] / r["wall_s"] for t, r in zip(tm, recs)) / n
     out["outputs_and_rest_fraction"] = sum((t["run_s"] - t["integration_s"]) / r["wall_s"]
                                            for t, r in zip(tm, recs)) / n
+    # the split of that: the model outputs at the output times (line tensions, forces and
+    # table-range flags: what the run is for), and the rest (the sweep's own bookkeeping:
+    # job set-up, parameters and forcing windows, argument copies, statistics, the record)
+    out["outputs_fraction"] = sum(t["outputs_s"] / r["wall_s"] for t, r in zip(tm, recs)) / n
+    out["bookkeeping_fraction"] = sum((r["wall_s"] - t["integration_s"] - t["outputs_s"]
+                                       - t["tables_s"]) / r["wall_s"] for t, r in zip(tm, recs)) / n
+    out["run_outputs_s_sequential"] = [round(t["outputs_s"], 3) for t in tm]
     # a worker keeps the forcing tables of the last seeds: the runs of a seed at its second
     # heading reuse them (as the runs of one seed at other headings/conditions of a sweep do)
     reused = [t["tables_reused"] for t in tm]
@@ -139,8 +149,8 @@ def main() -> int:
     out["integration_s_sequential"] = [round(r["integration_s"], 2) for r in recs]
     print(f"sequential: {n} runs in {seq:.1f} s = {out['runs_per_min_sequential']:.2f} runs/min; "
           f"overhead {100 * out['overhead_fraction']:.1f} % of a run (forcing tables "
-          f"{100 * out['tables_fraction']:.1f} %, outputs and statistics "
-          f"{100 * out['outputs_and_rest_fraction']:.1f} %); {out['tables_reused_runs']} of {n} runs "
+          f"{100 * out['tables_fraction']:.1f} %, model outputs {100 * out['outputs_fraction']:.1f} %, "
+          f"bookkeeping {100 * out['bookkeeping_fraction']:.1f} %); {out['tables_reused_runs']} of {n} runs "
           f"reused their seed's tables", flush=True)
 
     jobs = pool_of(2)

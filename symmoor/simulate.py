@@ -65,6 +65,8 @@ class SimResult:
     outputs
         The outputs held in ``out``, in model order (``None``: every output of the model;
         see :func:`simulate`'s ``outputs``).
+    outputs_s
+        Wall time of evaluating the outputs at the output times [s].
     """
 
     t: np.ndarray
@@ -76,6 +78,7 @@ class SimResult:
     stats: dict = field(default_factory=dict)
     wall_s: float = 0.0
     outputs: tuple[str, ...] | None = None
+    outputs_s: float = 0.0
 
     def __getitem__(self, name: str) -> np.ndarray:
         """Time series of a state, algebraic variable or output by qualified name."""
@@ -708,7 +711,7 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
     Z[0] = consistent_z(dae, xv, with_window(pv, t[0], t[min(chunk_steps, n_t - 1)]), U[0], t[0], z0)
     stats: dict = {}
     p_start = pv.copy()
-    wall = 0.0
+    wall = outputs_s = 0.0
     jit_opts = {k: opts[k] for k in ("jit", "compiler", "jit_options", "jit_cleanup") if k in opts}
     integrators: dict = {}
     numeric: list | None = None
@@ -764,11 +767,13 @@ def simulate(dae: Dae, t: Sequence[float] | np.ndarray, *, x0: Mapping | np.ndar
             Z[-1] = consistent_z(dae, X[-1], pc, U[-1], t[-1], Z[-1])
         # outputs of this chunk with the parameters in force (a switch at t[j0] included)
         sl = slice(j0, j1 + 1)
+        tic = _time.perf_counter()
         out[sl] = evaluate_outputs(dae, X[sl], Z[sl], pc, U[sl], t[sl], jit_opts,
                                    size=min(chunk_steps + 1, _OUT_CHUNK), rows=rows)
+        outputs_s += _time.perf_counter() - tic
         check_interrupt()           # a signal CasADi swallowed during the chunk (SIGTERM)
         if progress is not None:
             progress(float(grid[-1]))
 
     return SimResult(t=t, x=X, z=Z, out=out, p=p_start, dae=dae, stats=stats, wall_s=wall,
-                     outputs=kept)
+                     outputs=kept, outputs_s=outputs_s)

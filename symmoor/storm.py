@@ -70,6 +70,7 @@ class Run:
     wall_s: float
     steps: int
     rhs_evals: int
+    outputs_s: float = 0.0
 
     def stats(self, transient: float) -> dict[str, dict[str, float]]:
         """Statistics per series after ``transient`` [s]."""
@@ -212,7 +213,7 @@ class StormModel:
             raise self.explain(err, model, seed) from None
         _check_table_range(r, self.parts.n_lines, model, seed)
         return Run(model, int(seed), r.t, _series(r, self.parts.n_lines), r.wall_s,
-                   int(r.stats.get("nsteps", 0)), int(r.stats.get("nfevals", 0)))
+                   int(r.stats.get("nsteps", 0)), int(r.stats.get("nfevals", 0)), r.outputs_s)
 
     def run_outputs(self, model: str) -> list[str]:
         """The model outputs a :class:`Run` needs (line tension, force, table-range flags;

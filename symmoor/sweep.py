@@ -471,6 +471,7 @@ def run_job(job: Job) -> dict:
                    timing={"model_s": t0 - tic, "tables_s": t1 - t0, "run_s": t2 - t1,
                            "tables_reused": reused,
                            "integration_s": float(r.wall_s),
+                           "outputs_s": float(r.outputs_s),
                            "cpu_s": time.process_time() - cpu})
     except Exception as err:  # noqa: BLE001 - a failed run is recorded, the sweep goes on
         msg = " ".join(str(err).split())[:500]

@@ -481,6 +481,8 @@ def test_simulate_evaluates_only_the_outputs_asked_for():
                                rtol=1e-12, atol=1e-12)
     with pytest.raises(KeyError, match=r"output 'o\.a' was not evaluated"):
         part["o.a"]
+    # the output evaluation is timed apart from the IDAS calls (both measured, neither zero)
+    assert full.outputs_s > 0.0 and full.wall_s > 0.0
     with pytest.raises(ValueError, match=r"outputs: 'o\.nope' is not an output of model"):
         simulate(dae, t, outputs=["o.nope"])
 
