@@ -71,6 +71,10 @@ ARCH_CASES = [
      {"anchor_height": 30.0}),
     ("anchor 40 m up: hung over the buoy", [seg(150, CH), PointBody(-1e5), seg(500, CH)], 630, 20,
      {"anchor_height": 40.0}),
+    ("anchor 50 m up: hang onto the resting clump",
+     [seg(200, CH), PointBody(2e5), seg(80, CH), PointBody(-2e5), seg(500, CH)], 730, 100, {"anchor_height": 50.0}),
+    ("anchor 50 m up: stretch lying up to the clump",
+     [seg(200, CH), PointBody(2e5), seg(80, CH), PointBody(-2e5), seg(500, CH)], 715, 100, {"anchor_height": 50.0}),
 ]
 
 

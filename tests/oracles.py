@@ -166,6 +166,8 @@ def chain_equilibrium(L, w, EA, P, anchor_height, X, Z, links=800, tol=1e-8, slo
                 break                        # at the rounding level of the stiff links
             v = v + t * step
             E, g, p, d, dl, e, f, fv = En, gn, pn, dn, dln, en, fn, fvn
+            if t == 1.0 and np.abs(step).max() <= 1e-12 * S:
+                break                        # a full Newton step below the rounding of positions
             mu = mu * 0.1 if t == 1.0 else max(10.0 * mu, 1e-12)
         else:
             raise RuntimeError("chain_equilibrium: Newton did not converge")

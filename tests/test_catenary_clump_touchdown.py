@@ -21,7 +21,7 @@ import pytest
 from oracles import chain_equilibrium
 from scipy.optimize import minimize
 
-from symmoor.catenary import PointBody, solve_line
+from symmoor.catenary import CatenaryError, PointBody, solve_line
 from symmoor.catenary_scalar import Line, solve
 from tests.test_catenary_sweep import _implied_lifted
 
@@ -266,3 +266,25 @@ def test_energy_minimum_rests_at_the_clump(case):
     assert not on[conn[0] + 1: conn[1] + 1].any()             # the arch over the buoy
     assert on[conn[1]:].any()                                 # lying again beyond the buoy
     assert math.isclose(z[0], case[4])
+
+
+# anchor on the seabed, chain / buoy / chain / clump / chain (cb = 0), from a seeded sample
+BUOY_FIRST = ([263.54148771776136, 116.03292550965081, 555.0835596325301],
+              [2867.0967880862395, 2039.79622988953, 2123.6426117833594], 670033839.3823646,
+              [-632383.8215278852, 669014.1715000407], 0.0, 739.551378791255, 43.08943704368405)
+
+
+def test_arch_ending_at_a_clump_is_refused_not_answered():
+    """The discrete chain's equilibrium has the arch over the buoy ending at the clump with a
+    kink, the clump resting there and the line lying beyond it: not covered from the anchor, so
+    refused naming it. Before, the solver stopped where the arch's rise jumps at the clump and
+    returned the equilibrium of the line without the clump (H 29 % below the chain's)."""
+    L, w, EA, P, ha, X, Z = BUOY_FIRST
+    o = chain_equilibrium(L, w, [EA] * 3, P, ha, X, Z, links=400)
+    c_buoy, c_clump = o["conn"]
+    assert 0.0 < o["reaction"][c_clump] < P[1] and o["z"][c_buoy] > 10.0
+    assert o["reaction"][c_clump - 1] == 0.0 < o["reaction"][c_clump + 1]    # kink, lying beyond
+    with pytest.raises(CatenaryError) as err:
+        solve_line(_items(BUOY_FIRST), X, Z, 0.0, n_points=2)
+    assert "not covered: the arch over the buoyant element would end at the clump weight at " \
+           "connection 2 with a kink" in str(err.value)
