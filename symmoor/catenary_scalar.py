@@ -961,14 +961,27 @@ def _susp_solution(line: Line, X, Z, guess=None):
             pass
     it_total = 0
     line.stalls = []
+    fold = line.lift and line.ha == 0.0 and line.cbe > 0.0 and line.held
     for H0, V0 in starts:
-        H, V, ok, it = _newton(line, X, Z, H0, V0)
+        H, V, ok, it = _newton(line, X, Z, H0, V0, maxiter=20 if fold else 60)
         it_total += it
         if ok:
             break
         line.stalls.append((H, V))
+        if fold:                        # stalled where fwd jumps: an arch with a tent's forces?
+            sol = _fold_solution(line, X, Z, [(H, V)])
+            if sol is not None:
+                sol.iterations = it_total
+                return sol, it_total
     else:
-        return None, it_total
+        ok = False
+        for H0, V0 in starts if fold else ():      # then the full iterations, as for any line
+            H, V, ok, it = _newton(line, X, Z, H0, V0)
+            it_total += it
+            if ok:
+                break
+        if not ok:
+            return None, it_total
     pieces: list[Piece] = []
     flags: set[str] = set()
     x, z, J, HA, VA, gHA, gVA = line.fwd(H, V, pieces, flags)
@@ -2150,3 +2163,197 @@ def _u_hang(line, T, gT, s_top, g_top, flags, want):
         g = r[k]
         r[k] = [g[i] + g[m] * dd[i] for i in range(m)]
     return r
+
+
+# --------------------------------------------------------------------------------------------
+# the first arch's fairlead-side end as an unknown: arches whose fairlead forces are those of a
+# friction-held tent (the fold between a tent over a buoy and an arch leaving at a clump)
+# --------------------------------------------------------------------------------------------
+def _fwd_fold(line, H, VB, sig, pieces=None):
+    """Forward map with the fairlead-side end ``sig`` of the first arch met from the touchdown as
+    a third unknown: ``(X, Z, rise, J, HA, VA, gHA, gVA, T1)``, gradients over ``(H, V_B, sig)``
+    (``J`` 3x3, its last row the arch's rise). With fully mobilised friction a line whose
+    fairlead forces leave the seabed tension running out before a buoy (so the map of ``fwd``
+    stands a tent there) can also rest as an arch over the buoy whose end tension is positive:
+    two equilibria with the same fairlead forces and different spans, which ``fwd`` (unknowns
+    ``H, V_B``) cannot tell apart. ``None`` where the configuration does not exist (no touchdown
+    seen from the fairlead, zero tension at ``sig``, no arch)."""
+    n, w, L, P, t, ca, sa = line.n, line.w, line.L, line.P, line.t, line.ca, line.sa
+    Vt, _ = line._virtual(VB)
+    td = _touchdown_from_fairlead(line, H, Vt)
+    if td is None:
+        return None
+    kind, k = td
+    S = _prefix(line)
+    Ht = H * t
+    g1 = [0.0, 1.0, 0.0]
+    susp = []
+    if kind == "in":
+        Ls = (Vt[k] - Ht) / w[k]
+        gLs = [-t / w[k], 1.0 / w[k], 0.0]
+        susp.append((k, Ls, gLs, Vt[k], g1))
+        s_top, g_top = S[k + 1] - Ls, [-gLs[0], -gLs[1], 0.0]
+        T, gT = H / ca, [1.0 / ca, 0.0, 0.0]
+    else:
+        Vab = Vt[k] + P[k]
+        cbe = line.cbe
+        T = H * ca + (Vab - P[k]) * sa - cbe * ca * (P[k] - (Vab - Ht))
+        gT = [ca - cbe * sa, sa + cbe * ca, 0.0]
+        s_top, g_top = S[k + 1], [0.0, 0.0, 0.0]
+    for j in range(k + 1, n):
+        susp.append((j, L[j], [0.0, 0.0, 0.0], Vt[j], g1))
+    core = _first_buoyant(line, s_top)
+    if core is None or not core < sig < s_top:
+        return None
+    flags: set = set()
+    x, gx, z, gz = line._susp(H, [1.0, 0.0, 0.0], susp, None)
+    want = pieces is not None
+    r = _arch(line, sig, T, gT, s_top, g_top, flags, want)
+    if r is None or r["rise"] == math.inf or flags:
+        return None
+
+    def red(g):                                  # s_hi is sig: fold the 4th entry into the 3rd
+        return [g[0], g[1], g[2] + g[3]]
+    for key in ("gD", "gT", "gx", "gz", "gVA", "gHa", "gT_lo", "grise", "gs_lo"):
+        r[key] = red(r[key])
+    T_lo, gT_lo = r["T_lo"], r["gT_lo"]
+    if r["rest"] is not None and T_lo <= 0.0:
+        if not line.held:
+            return None
+        T_lo, gT_lo = 0.0, [0.0, 0.0, 0.0]
+    x += r["x"] + r["D"] * ca
+    z += r["z"] + r["D"] * sa
+    gx = [a + b + ca * c for a, b, c in zip(gx, r["gx"], r["gD"])]
+    gz = [a + b + sa * c for a, b, c in zip(gz, r["gz"], r["gD"])]
+    sp = []
+    if want:
+        if r["rest"] is not None:
+            sp.append(("clump", r["rest"][0], r["rest"][1]))
+        sp += r["arch_pieces"] + r["bed_pieces"][::-1]
+        line._susp(H, [1.0, 0.0, 0.0], susp, sp)
+    if r["clipped"]:                              # the arch reaches the anchor
+        X, Z, J = x, z, [gx, gz]
+        HA, VA, gHA, gVA = r["Ha"], r["VA"], r["gHa"], r["gVA"]
+        line.arches, line.tents, line.arch_clipped = 1, 0, True
+        if want:
+            pieces.append(("anchor", HA, VA))
+            pieces.extend(sp)
+    else:
+        X, Z, J, HA, VA, gHA, gVA = _bed_walk(line, T_lo, gT_lo, r["s_lo"], r["gs_lo"], x, gx, z, gz,
+                                              sp, pieces, flags)
+        if flags:
+            return None
+        line.arches += 1
+        line.arch_clipped = False
+    return X, Z, r["rise"], [J[0], J[1], r["grise"]], HA, VA, gHA, gVA, r["T"]
+
+
+def _fold_starts(line, stalls):
+    """Starting points ``(H, V_B, sig)`` for :func:`_fold_solution` from where Newton stalled:
+    the lower end of the fairlead's seabed run (the tent's or the arch's fairlead-side end) of
+    the configurations either side of the stall, and points between."""
+    out = []
+    for H, V in stalls:
+        ends = []
+        for f in (1.0 - 1e-7, 1.0 + 1e-7):
+            pcs: list[Piece] = []
+            try:
+                line.fwd(H * f, V * f, pcs, set())
+            except (NotCovered, ValueError, OverflowError, ZeroDivisionError):
+                continue
+            arcs, s = [], 0.0
+            for p in pcs:
+                arcs.append(s)
+                if p[0] in ("susp", "vert", "bed", "pile", "heap"):
+                    s += p[2]
+            i = max((i for i, p in enumerate(pcs) if p[0] == "bed"), default=None)
+            if i is None:
+                continue
+            while i > 0 and pcs[i - 1][0] == "bed":
+                i -= 1
+            ends.append(arcs[i])
+        out += [(H, V, s) for s in ends]
+        if len(ends) == 2 and ends[0] != ends[1]:
+            a, b = sorted(ends)
+            out += [(H, V, a + f * (b - a)) for f in (0.5, 0.1, 0.9, 0.02, 0.98)]
+    return out
+
+
+def _fold_solution(line: Line, X, Z, stalls):
+    """Solve with the first arch's end as a third unknown (:func:`_fwd_fold`), from the points
+    where the Newton of :func:`_susp_solution` stalled; ``None`` if that finds no equilibrium.
+    Used only when that Newton fails (the configuration ``fwd`` cannot reach)."""
+    Lt = line.Lt
+    tol = 1e-12 * Lt
+
+    def ev(H, V, s, pieces=None):
+        try:
+            line.arches = line.tents = 0
+            out = _fwd_fold(line, H, V, s, pieces)
+        except (NotCovered, ValueError, OverflowError, ZeroDivisionError):
+            return None
+        return out
+    for H0, V0, s0 in _fold_starts(line, stalls):
+        u = [math.log(H0), V0, s0]
+        o = ev(H0, V0, s0)
+        if o is None:
+            continue
+        res = [o[0] - X, o[1] - Z, o[2]]
+        nrm = math.sqrt(sum(c * c for c in res))
+        for _ in range(80):
+            if nrm <= tol:
+                break
+            H = math.exp(u[0])
+            J = [[row[0] * H, row[1], row[2]] for row in o[3]]
+            try:
+                d = _solve3(J, [-c for c in res])
+            except ZeroDivisionError:
+                break
+            lim = max(-d[0] / 0.9, d[0] / 9.0, abs(d[1]) / (abs(u[1]) + H + 1.0), abs(d[2]) / (0.1 * Lt))
+            if lim > 1.0:
+                d = [c / lim for c in d]
+            step = 1.0
+            for _ in range(40):
+                un = [u[0] + math.log1p(step * d[0]) if step * d[0] > -1.0 else u[0] - 50.0,
+                      u[1] + step * d[1], u[2] + step * d[2]]
+                on = ev(math.exp(un[0]), un[1], un[2])
+                if on is not None:
+                    rn = [on[0] - X, on[1] - Z, on[2]]
+                    nn = math.sqrt(sum(c * c for c in rn))
+                    if nn < nrm * (1.0 - 1e-4 * step) + tol:
+                        u, o, res, nrm = un, on, rn, nn
+                        break
+                step *= 0.5
+            else:
+                break
+        if nrm > 1e3 * tol:
+            continue
+        H, V, s = math.exp(u[0]), u[1], u[2]
+        pieces: list[Piece] = []
+        o = ev(H, V, s, pieces)
+        if o is None or o[8] <= 0.0:
+            continue
+        J, gHA, gVA = o[3], o[6], o[7]
+        inv = [_solve3(J, e) for e in ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0])]    # columns d/dX, d/dZ
+        K = [[inv[0][0], inv[1][0]], [inv[0][1], inv[1][1]]]
+        dA = [[sum(gHA[i] * inv[c][i] for i in range(3)) for c in range(2)],
+              [sum(gVA[i] * inv[c][i] for i in range(3)) for c in range(2)]]
+        grounded = sum(p[2] for p in pieces if p[0] in ("bed", "pile"))
+        return Solution(H, V, o[4], o[5], K, grounded, branch_name(line, "touchdown"), pieces, 0, dA)
+    return None
+
+
+def _solve3(A, b):
+    """``A x = b`` for 3x3 ``A`` (Cramer); raises ZeroDivisionError if singular."""
+    def det(M):
+        return (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1])
+                - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0])
+                + M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]))
+    d = det(A)
+    if d == 0.0 or not math.isfinite(d):
+        raise ZeroDivisionError("singular")
+    out = []
+    for c in range(3):
+        M = [[b[i] if j == c else A[i][j] for j in range(3)] for i in range(3)]
+        out.append(det(M) / d)
+    return out

@@ -420,10 +420,16 @@ class _Arc:
         return D, T
 
 
-def _implied_lifted(case, r):
+def _implied_lifted(case, r, root=None):
     """Closure of an arch/tent configuration from the returned fairlead forces: the test shoots
     for each arch's ends (net weight zero, chord along the seabed) by brentq on its own
-    quadrature; returns (dX, dZ, H_A, V_A, grounded)."""
+    quadrature; returns (dX, dZ, H_A, V_A, grounded).
+
+    ``root`` (an index): at the first buoyant element take the ``root``-th arch with positive end
+    tension (roots of the rise found on a grid) even where the tension would run out before the
+    buoyant element. With fully mobilised friction the same fairlead forces can hold a tent and
+    up to two such arches (the fold between a friction-held tent and an arch leaving at a clump,
+    docs/catenary.md); :func:`_closure_lifted` tries each."""
     from scipy.optimize import brentq
     L, w, EA, P, cb, ha, slope, X, Z = case
     a = math.radians(slope)
@@ -480,10 +486,10 @@ def _implied_lifted(case, r):
             if lo is None:
                 return -1.0
             return ln.suspended(0.0, -lo[1], lo[0], s, t)[1]
-        if Tc <= 0.0:
+        if Tc <= 0.0 and root is None:
             s_hi = brentq(tent, core + 1e-9 * Lt, cur, xtol=1e-13 * Lt)
             d, T1 = ln.bed(T, s_hi, cur, rate)
-        if Tc <= 0.0 and T1 <= 0.0:                 # a tent in the zero-tension part (H = 0)
+        if Tc <= 0.0 and root is None and T1 <= 0.0:    # a tent in the zero-tension part (H = 0)
             s_lo, N0, *rest = ln.lift_off(s_hi)
             D += d
             grounded += cur - s_hi
@@ -503,7 +509,17 @@ def _implied_lifted(case, r):
             xa, za = ln.suspended(Ha, Ha * t - lo[1], lo[0], s, t)
             return za - t * xa
         try:
-            s_hi = brentq(rise, core + 1e-9 * Lt, cur, xtol=1e-14 * Lt)
+            if root is not None:                    # the root-th arch with positive end tension
+                grid = np.linspace(core, cur, 801)[1:-1]
+                g = [rise(v) if ln.bed(T, v, cur, rate)[1] > 0.0 else None for v in grid]
+                brk = [(a, b) for a, b, fa, fb in zip(grid, grid[1:], g, g[1:])
+                       if fa is not None and fb is not None and fa * fb < 0.0]
+                if root >= len(brk):
+                    raise ValueError("no such arch")
+                s_hi = brentq(rise, *brk[root], xtol=1e-14 * Lt)
+                root = None
+            else:
+                s_hi = brentq(rise, core + 1e-9 * Lt, cur, xtol=1e-14 * Lt)
             d, Th = ln.bed(T, s_hi, cur, rate)
             s_lo, N0, *rest = ln.lift_off(s_hi)
             # a clump at the lift-off: its resting part loads the seabed below (cb = 0 if raised)
@@ -512,7 +528,7 @@ def _implied_lifted(case, r):
                                                                 hang(s_lo, Tlo, s_lo)[0] < 0.0))
         except ValueError:
             merged = ha > 0.0
-            if not merged:
+            if not merged or root is not None:
                 raise
         if merged:          # the raised anchor's hang takes in the arch: one piece from the anchor
             s_hi = brentq(lambda s: hang(s)[0], core + 1e-9 * Lt, cur, xtol=1e-14 * Lt)
@@ -533,6 +549,28 @@ def _implied_lifted(case, r):
         cur, T = s_lo, Tlo
 
 
+FOLDS: list = []          # cases closed through the fold's arches (_closure_lifted)
+
+
+def _closure_lifted(case, r):
+    """:func:`_implied_lifted`; where that walk does not close on an arch (the solver's state is
+    one of the fold's arches that share the fairlead forces of a tent), the walk through each arch
+    with positive end tension at the first buoyant element: the one that closes best."""
+    out = _implied_lifted(case, r)
+    Lt = sum(case[0])
+    if math.hypot(out[0], out[1]) <= CLOSE * Lt or "tent" in r.branch:
+        return out
+    FOLDS.append(case)
+    for k in range(3):
+        try:
+            o = _implied_lifted(case, r, root=k)
+        except ValueError:
+            break
+        if math.hypot(o[0], o[1]) < math.hypot(out[0], out[1]):
+            out = o
+    return out
+
+
 def _lifted_sweep(cases, title):
     """Solve every case; closure by the test's own walk. Returns the branch counts (asserts zero
     failures and the closure)."""
@@ -551,7 +589,7 @@ def _lifted_sweep(cases, title):
         T = math.hypot(r.H_fairlead, r.V_fairlead) + sum(abs(a * b) for a, b in zip(w, L)) + 1.0
         if "arch" in r.branch or (r.branch.endswith("tent") and not r.branch.startswith("slack")) \
                 or r.branch == "U-shape":
-            dX, dZ, HA, VA, g = _implied_lifted(case, r)
+            dX, dZ, HA, VA, g = _closure_lifted(case, r)
             worstG = max(worstG, abs(g - r.grounded_length) / Lt)
         else:
             dX, dZ, HA, VA = _implied(case, r)
@@ -615,11 +653,11 @@ def test_random_sweep_u_arches():
     assert counts["U-shape, lifted arch"] >= 100 and counts["U-shape, arch from the anchor"] >= 3
 
 
-def _clump_lift_cases(rng, n):
+def _clump_lift_cases(rng, n, slope_deg=0.0, cbs=(0.0, 0.3, 1.0)):
     """chain / clump / chain / buoy / chain: the arch over the buoy may leave the seabed at the
-    clump (partly resting there), lift it whole, or leave above it. Anchor on a flat seabed
-    with friction 0, 0.3 or 1; spans from 60 % of the reach to taut. (Sloped seabeds are not
-    sampled: on +-3 deg with friction 1, 2 of 360 lines found no equilibrium, docs/catenary.md.)"""
+    clump (partly resting there), lift it whole, or leave above it. Anchor on the seabed with
+    friction from ``cbs``, the seabed flat or sloping uniformly within +-``slope_deg``; spans from
+    60 % of the reach to taut."""
     out = []
     for _ in range(n):
         Lt = rng.uniform(300.0, 2000.0)
@@ -631,8 +669,9 @@ def _clump_lift_cases(rng, n):
         EA = [EAc] * 3
         B = rng.uniform(0.05, 0.25) * wc * Lt
         P = [rng.uniform(0.1, 1.5) * B, -B]
-        slope = cb = ha = 0.0
-        cb = float(rng.choice([0.0, 0.3, 1.0]))
+        ha = 0.0
+        cb = float(rng.choice(cbs))
+        slope = float(rng.uniform(-slope_deg, slope_deg)) if slope_deg else 0.0
         room = max(L[-1] - B / w[-1], 0.05 * L[-1])
         hB = rng.uniform(0.05, 0.5) * room
         X = rng.uniform(0.93 if ha else 0.6, 1.0) * math.sqrt(max(Lt * Lt - (hB - ha) ** 2, 0.0))
@@ -651,3 +690,26 @@ def test_random_sweep_arch_at_a_clump():
         resting += any(p[0] == "clump" for p in sol.pieces) and "arch" in sol.branch
     print(f"  arch leaving the seabed at the clump: {resting}")
     assert resting >= 30 and counts["touchdown, lifted arch"] >= 50
+
+
+def test_random_sweep_arch_at_a_clump_sloped():
+    """The same lines on seabeds sloping +-3 deg with friction 0.3 and 1 (holding a zero-tension
+    line: cb >= tan 3 deg): zero failures. Among them the fold of docs/catenary.md (an arch over
+    the buoy whose fairlead forces are those of a friction-held tent); closure by the test's walk
+    through each arch those forces admit."""
+    from symmoor.catenary_scalar import Line, solve
+    cases = _clump_lift_cases(np.random.default_rng(20261218), 360, slope_deg=3.0, cbs=(0.3, 1.0))
+    FOLDS.clear()
+    counts = _lifted_sweep(cases, "arches over a buoy next to a clump, seabed +-3 deg")
+    print(f"  of them arches with the fairlead forces of a friction-held tent (the fold): {len(FOLDS)}")
+    resting = up = down = 0
+    for L, w, EA, P, cb, ha, slope, X, Z in cases:
+        sol = solve(Line(L, w, EA, P, cb, ha, slope), X, Z)
+        if any(p[0] == "clump" for p in sol.pieces) and "arch" in sol.branch:
+            resting += 1
+            up += slope > 0.0
+            down += slope < 0.0
+    print(f"  arch leaving the seabed at the clump: {resting} ({up} rising, {down} falling toward "
+          f"the fairlead)")
+    assert resting >= 30 and up >= 10 and down >= 10
+    assert counts["touchdown, lifted arch"] >= 50 and counts["touchdown, lifted tent"] >= 20
