@@ -1013,8 +1013,8 @@ def _susp_solution(line: Line, X, Z, guess=None):
 def _tent_arch_jump(line: Line, X, Z):
     """Where Newton stopped (``line.stalls``), does the forward map jump between a friction-held
     tent over a buoy and an arch leaving the seabed at a clump weight? Returns the message, or
-    ``None``. (The arch that rests at the clump starts there with a finite horizontal tension,
-    not 0: the fully mobilised seabed friction of the model gives no arch in between.)"""
+    ``None``. (The arches between have the fairlead forces of tents, which ``fwd`` stands
+    instead; :func:`_fold_solution` solves them, so this message is left for a failure of that.)"""
     if not (line.lift and line.held and line.cbe > 0.0 and line.ha == 0.0):
         return None
     for H, V in getattr(line, "stalls", []):
@@ -1041,8 +1041,9 @@ def _tent_arch_jump(line: Line, X, Z):
                         f"at connection {jc + 1}; with fully mobilised seabed friction the model's arch "
                         f"resting at the clump starts at a horizontal tension of {Ha:.4g} N, not 0, so "
                         f"its tents and arches jump there (about span_x {xt:.6g} m to {xa:.6g} m at "
-                        f"this fairlead height) and Newton stopped at the jump; a partly mobilised "
-                        f"friction state is not modelled")
+                        f"this fairlead height) and Newton stopped at the jump; the solve with the "
+                        f"arch's end as a third unknown (arches with a tent's fairlead forces, "
+                        f"docs/catenary.md) found no equilibrium either")
     return None
 
 

@@ -693,12 +693,12 @@ def test_random_sweep_arch_at_a_clump():
 
 
 def test_random_sweep_arch_at_a_clump_sloped():
-    """The same lines on seabeds sloping +-3 deg with friction 0.3 and 1 (holding a zero-tension
-    line: cb >= tan 3 deg): zero failures. Among them the fold of docs/catenary.md (an arch over
-    the buoy whose fairlead forces are those of a friction-held tent); closure by the test's walk
-    through each arch those forces admit."""
+    """The same lines on seabeds sloping +-3 deg with friction 0.3, 1 and 1.5 (each holding a
+    zero-tension line: cb >= tan 3 deg): zero failures. Among them the fold of docs/catenary.md
+    (an arch over the buoy whose fairlead forces are those of a friction-held tent), closed by the
+    test's walk through each arch those forces admit."""
     from symmoor.catenary_scalar import Line, solve
-    cases = _clump_lift_cases(np.random.default_rng(20261218), 360, slope_deg=3.0, cbs=(0.3, 1.0))
+    cases = _clump_lift_cases(np.random.default_rng(20261218), 360, slope_deg=3.0, cbs=(0.3, 1.0, 1.5))
     FOLDS.clear()
     counts = _lifted_sweep(cases, "arches over a buoy next to a clump, seabed +-3 deg")
     print(f"  of them arches with the fairlead forces of a friction-held tent (the fold): {len(FOLDS)}")
@@ -711,5 +711,5 @@ def test_random_sweep_arch_at_a_clump_sloped():
             down += slope < 0.0
     print(f"  arch leaving the seabed at the clump: {resting} ({up} rising, {down} falling toward "
           f"the fairlead)")
-    assert resting >= 30 and up >= 10 and down >= 10
+    assert resting >= 30 and up >= 10 and down >= 10 and len(FOLDS) >= 3
     assert counts["touchdown, lifted arch"] >= 50 and counts["touchdown, lifted tent"] >= 20
