@@ -456,8 +456,9 @@ class Line:
         flg = set()
         D, gD, Tlo, gTlo = self._bed(T, gT, bed, flg, [] if pieces is not None else None)
         flags |= flg
-        if lo_kind == "conn":
-            Tlo = Tlo - (P[m] - part) * sa
+        if lo_kind == "conn":       # along the seabed at the clump: its resting part's weight
+            # (at the touchdown clump alone, T is already the tension below it, net of all of P)
+            Tlo = Tlo + part * sa if (kind == "conn" and m == k) else Tlo - (P[m] - part) * sa
             gTlo = [gTlo[0], gTlo[1], gTlo[2] + sa]
         if Tlo <= 0.0:
             raise NotCovered("the tension on the seabed falls to zero inside a U-shaped line on a "

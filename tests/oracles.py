@@ -142,7 +142,7 @@ def chain_equilibrium(L, w, EA, P, anchor_height, X, Z, links=800, tol=1e-8, slo
         kc = 10.0 * kk.max()                 # seabed penalty: penetration ~ R / kc, micrometres
         E, g, p, d, dl, e, f, fv = parts(v)
         mu = 0.0
-        for it in range(500):
+        for it in range(1000):
             if np.abs(g).max() <= (tol if soft == 1.0 else 1e-6) * scale:
                 break
             if DEBUG:
@@ -157,13 +157,16 @@ def chain_equilibrium(L, w, EA, P, anchor_height, X, Z, links=800, tol=1e-8, slo
                 except LinAlgError:
                     mu = max(10.0 * mu, 1e-12)
             t = 1.0
-            while True:
+            while True:                      # backtracking on the energy (never uphill)
                 En, gn, pn, dn, dln, en, fn, fvn = parts(v + t * step)
-                if En <= E + 1e-4 * t * g @ step or t < 1e-12:
+                if En <= E + 1e-4 * t * g @ step or t < 1e-8:
                     break
                 t *= 0.5
-            if t < 1e-12 and np.abs(g).max() <= 1e3 * tol * scale:
-                break                        # at the rounding level of the stiff links
+            if En > E + 1e-4 * t * g @ step:     # no descent along this step: damp more
+                if np.abs(g).max() <= 1e3 * tol * scale:
+                    break                    # at the rounding level of the stiff links
+                mu = max(100.0 * mu, 1e-9)
+                continue
             v = v + t * step
             E, g, p, d, dl, e, f, fv = En, gn, pn, dn, dln, en, fn, fvn
             if t == 1.0 and np.abs(step).max() <= 1e-12 * S:

@@ -288,3 +288,67 @@ def test_arch_ending_at_a_clump_is_refused_not_answered():
         solve_line(_items(BUOY_FIRST), X, Z, 0.0, n_points=2)
     assert "not covered: the arch over the buoyant element would end at the clump weight at " \
            "connection 2 with a kink" in str(err.value)
+
+
+# raised anchor 30 m up, chain 300 m / clump 300 kN / chain 400 m, fairlead 40 m above a sloped seabed
+SLOPED = ([300.0, 400.0], [1000.0, 1000.0], [1e9, 1e9], [3e5], 30.0)
+
+
+def _sloped(X, slope):
+    L, w, EA, P, ha = SLOPED
+    Z = 40.0 + X * math.tan(math.radians(slope)) - ha
+    sol = solve(Line(L, w, EA, P, 0.0, ha, slope), X, Z)
+    sig = (sol.branch, tuple(sorted({p[1] for p in sol.pieces if p[0] == "bed"})),
+           any(p[0] == "clump" for p in sol.pieces))
+    return np.array([sol.H, sol.V, sol.H_A, sol.V_A]), sig, Z
+
+
+def test_clump_alone_on_a_sloped_seabed():
+    """The U-shape's clump resting alone (kinks on both sides) on a 3 deg seabed: the anchor's
+    hang carries part q of it, and the balance along the seabed at the clump gives the hang's
+    tension T + q sin a with T the tension below the clump net of its whole weight (the weight
+    was counted twice, H 0.25 % off here). Against the discrete chain on the slope (Richardson
+    from 200 and 400 links), and continuous where the stretch lying on the fairlead side of the
+    clump shrinks to the point contact, on +-3 deg."""
+    L, w, EA, P, ha = SLOPED
+    f, sig, Z = _sloped(696.0, 3.0)
+    assert sig == ("U-shape", (), True)
+    o1, o2 = (chain_equilibrium(L, w, EA, P, ha, 696.0, Z, links=k, slope_deg=3.0) for k in (200, 400))
+    T = math.hypot(f[0], f[1])
+    for i, key in enumerate(("H_fairlead", "V_fairlead", "H_anchor", "V_anchor")):
+        ref = (4.0 * o2[key] - o1[key]) / 3.0
+        assert abs(f[i] - ref) <= 2e-5 * T, (key, f[i], ref)
+    for slope, Xa, Xb in ((3.0, 695.0, 696.0), (-3.0, 696.0, 697.0)):
+        sa, sb = _sloped(Xa, slope)[1], _sloped(Xb, slope)[1]
+        assert sa == ("U-shape", (1,), True) and sb == ("U-shape", (), True)
+        for _ in range(50):
+            Xm = 0.5 * (Xa + Xb)
+            if _sloped(Xm, slope)[1] == sa:
+                Xa = Xm
+            else:
+                Xb = Xm
+        fa, fb = _sloped(Xa, slope)[0], _sloped(Xb, slope)[0]
+        assert abs(fa - fb).max() <= 1e-6 * abs(fa).max(), (slope, fa, fb)
+
+
+# chain 200 m / clump 200 kN / chain 80 m / buoy 200 kN / chain 500 m (w 1 kN/m, EA 1 GN), anchor
+# 50 m up, fairlead 100 m above the seabed (the branch figure's line), sloped seabeds
+FIGURE = ([200.0, 80.0, 500.0], [1000.0] * 3, [1e9] * 3, [2e5, -2e5], 50.0)
+
+
+@pytest.mark.parametrize("slope, X", [(2.0, 746.0), (-2.0, 748.0)])
+def test_clump_contact_on_a_sloped_seabed(slope, X):
+    """The hang coming down onto the resting clump on +-2 deg: the hang's tension from the
+    balance along the seabed at the clump (T + q sin a), against the discrete chain on the
+    slope (Richardson from 200 and 400 links)."""
+    L, w, EA, P, ha = FIGURE
+    Z = 100.0 + X * math.tan(math.radians(slope)) - ha
+    r = solve_line([{"length": L[0], "w": w[0], "EA": EA[0]}, PointBody(P[0]), {"length": L[1], "w": w[1], "EA": EA[1]},
+                    PointBody(P[1]), {"length": L[2], "w": w[2], "EA": EA[2]}], X, Z, 0.0, anchor_height=ha,
+                   seabed_slope_deg=slope, n_points=2)
+    assert r.branch == CONTACT
+    o1, o2 = (chain_equilibrium(L, w, EA, P, ha, X, Z, links=k, slope_deg=slope) for k in (200, 400))
+    T = math.hypot(r.H_fairlead, r.V_fairlead)
+    for key in ("H_fairlead", "V_fairlead", "H_anchor", "V_anchor"):
+        ref = (4.0 * o2[key] - o1[key]) / 3.0
+        assert abs(getattr(r, key) - ref) <= 2e-5 * T, (key, getattr(r, key), ref)

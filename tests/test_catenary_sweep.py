@@ -745,6 +745,18 @@ def test_random_sweep_raised_anchor_clump_buoy():
     assert counts["U-shape, clump contact, lifted arch"] >= 10 and below >= 50
 
 
+def test_random_sweep_raised_anchor_clump_buoy_sloped():
+    """300 such lines on seabeds sloping -2..+2 deg (seed 20261219; fairlead heights as above,
+    now above the sloped seabed): zero refusals (12 refused before), closure by the test's walk."""
+    rng = np.random.default_rng(20261219)
+    cases = []
+    for L, w, EA, P, cb, ha, _, X, Z in _raised_clump_buoy_cases(rng, 300):
+        slope = float(rng.uniform(-2.0, 2.0))
+        cases.append((L, w, EA, P, cb, ha, slope, X, Z + X * math.tan(math.radians(slope))))
+    counts = _lifted_sweep(cases, "raised anchor, clump before a buoy, seabed +-2 deg")
+    assert counts["U-shape, clump contact, lifted arch"] >= 5
+
+
 def test_random_sweep_arch_at_a_clump():
     from symmoor.catenary_scalar import Line, solve
     cases = _clump_lift_cases(np.random.default_rng(20261217), 240)
