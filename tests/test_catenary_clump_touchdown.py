@@ -108,6 +108,17 @@ def _oracle_runs(o):
     return runs
 
 
+def _assert_chain_forces(forces, L, w, EA, P, ha, X, Z, links=(400, 800), slope=0.0):
+    """End forces (H, V at the fairlead, H, V at the anchor) within 2e-5 of T of the discrete
+    chain, Richardson-extrapolated from ``links``; returns the finer chain."""
+    o1, o2 = (chain_equilibrium(L, w, EA, P, ha, X, Z, links=k, slope_deg=slope) for k in links)
+    T = math.hypot(forces[0], forces[1])
+    for f, key in zip(forces, ("H_fairlead", "V_fairlead", "H_anchor", "V_anchor")):
+        ref = (4.0 * o2[key] - o1[key]) / 3.0
+        assert abs(f - ref) <= 2e-5 * T, (key, f, ref)
+    return o2
+
+
 @pytest.mark.parametrize("case, branch", CASES, ids=IDS)
 def test_example_lines_solve_as_the_chain_equilibrium(case, branch):
     """End forces within 2e-5 of T of the extrapolated discrete chain (its own error is below
@@ -117,13 +128,9 @@ def test_example_lines_solve_as_the_chain_equilibrium(case, branch):
     L, w, EA, P, ha, X, Z = case
     r = _solve(case)
     assert r.branch == branch
-    o1 = chain_equilibrium(L, w, [EA] * 3, P, ha, X, Z, links=400)
-    o2 = chain_equilibrium(L, w, [EA] * 3, P, ha, X, Z, links=800)
+    o2 = _assert_chain_forces([r.H_fairlead, r.V_fairlead, r.H_anchor, r.V_anchor], L, w, [EA] * 3, P, ha, X, Z)
     assert o2["tension_min"] > 0.0                          # no slack link: the chain model holds
     T = math.hypot(r.H_fairlead, r.V_fairlead)
-    for key in ("H_fairlead", "V_fairlead", "H_anchor", "V_anchor"):
-        ref = (4.0 * o2[key] - o1[key]) / 3.0
-        assert abs(getattr(r, key) - ref) <= 2e-5 * T, (key, getattr(r, key), ref)
     mine, rest = _contacts(case)
     theirs = _oracle_runs(o2)
     h = sum(L) / 800
@@ -195,18 +202,29 @@ def test_clump_contact_stiffness_vs_central_differences(case, dX):
     assert np.allclose(K, fd, rtol=1e-5, atol=1e-5 * np.abs(K).max()), (r.branch, K, fd)
 
 
-def test_same_line_from_either_end():
+@pytest.mark.parametrize("case", [HANG, ARCH, STALL_UP, STALL_DOWN], ids=IDS)
+def test_same_line_from_either_end(case):
     """The line seen from its fairlead (segments reversed, the fairlead as a raised "anchor"
     above the seabed, the buoy now before the clump) is solved from the clump's side and gives the
-    same forces, mirrored."""
-    for case in (HANG, ARCH, STALL_UP, STALL_DOWN):
-        L, w, EA, P, ha, X, Z = case
-        r = _solve(case)
-        back = solve_line(_items((L[::-1], w[::-1], EA, P[::-1])), X, -Z, 0.0, anchor_height=Z + ha,
-                          n_points=2)
-        T = math.hypot(r.H_fairlead, r.V_fairlead)
-        assert abs(back.H_fairlead - r.H_anchor) <= 1e-9 * T and abs(back.V_fairlead + r.V_anchor) <= 1e-9 * T
-        assert abs(back.H_anchor - r.H_fairlead) <= 1e-9 * T and abs(back.V_anchor + r.V_fairlead) <= 1e-9 * T
+    same forces, mirrored; its stiffness (through the derivatives with respect to the anchor
+    height of the reversed solve) agrees with central differences."""
+    L, w, EA, P, ha, X, Z = case
+    r = _solve(case)
+    segs = _items((L[::-1], w[::-1], EA, P[::-1]))
+
+    def back(X, Z):
+        return solve_line(segs, X, Z, 0.0, anchor_height=case[6] + ha, n_points=2)
+    b = back(X, -Z)
+    T = math.hypot(r.H_fairlead, r.V_fairlead)
+    assert abs(b.H_fairlead - r.H_anchor) <= 1e-9 * T and abs(b.V_fairlead + r.V_anchor) <= 1e-9 * T
+    assert abs(b.H_anchor - r.H_fairlead) <= 1e-9 * T and abs(b.V_anchor + r.V_fairlead) <= 1e-9 * T
+    d = 1e-4
+    fd = np.empty((2, 2))
+    for j, (dx, dz) in enumerate([(d, 0.0), (0.0, d)]):
+        p, m = back(X + dx, -Z + dz), back(X - dx, -Z - dz)
+        assert p.branch == m.branch == b.branch
+        fd[:, j] = [(p.H_fairlead - m.H_fairlead) / (2 * d), (p.V_fairlead - m.V_fairlead) / (2 * d)]
+    assert np.allclose(b.stiffness, fd, rtol=1e-5, atol=1e-5 * np.abs(fd).max()), (b.stiffness, fd)
 
 
 def _energy_minimum(case, per=400, soft=0.1):
@@ -313,11 +331,7 @@ def test_clump_alone_on_a_sloped_seabed():
     L, w, EA, P, ha = SLOPED
     f, sig, Z = _sloped(696.0, 3.0)
     assert sig == ("U-shape", (), True)
-    o1, o2 = (chain_equilibrium(L, w, EA, P, ha, 696.0, Z, links=k, slope_deg=3.0) for k in (200, 400))
-    T = math.hypot(f[0], f[1])
-    for i, key in enumerate(("H_fairlead", "V_fairlead", "H_anchor", "V_anchor")):
-        ref = (4.0 * o2[key] - o1[key]) / 3.0
-        assert abs(f[i] - ref) <= 2e-5 * T, (key, f[i], ref)
+    _assert_chain_forces(f, L, w, EA, P, ha, 696.0, Z, links=(200, 400), slope=3.0)
     for slope, Xa, Xb in ((3.0, 695.0, 696.0), (-3.0, 696.0, 697.0)):
         sa, sb = _sloped(Xa, slope)[1], _sloped(Xb, slope)[1]
         assert sa == ("U-shape", (1,), True) and sb == ("U-shape", (), True)
@@ -347,8 +361,5 @@ def test_clump_contact_on_a_sloped_seabed(slope, X):
                     PointBody(P[1]), {"length": L[2], "w": w[2], "EA": EA[2]}], X, Z, 0.0, anchor_height=ha,
                    seabed_slope_deg=slope, n_points=2)
     assert r.branch == CONTACT
-    o1, o2 = (chain_equilibrium(L, w, EA, P, ha, X, Z, links=k, slope_deg=slope) for k in (200, 400))
-    T = math.hypot(r.H_fairlead, r.V_fairlead)
-    for key in ("H_fairlead", "V_fairlead", "H_anchor", "V_anchor"):
-        ref = (4.0 * o2[key] - o1[key]) / 3.0
-        assert abs(getattr(r, key) - ref) <= 2e-5 * T, (key, getattr(r, key), ref)
+    _assert_chain_forces([r.H_fairlead, r.V_fairlead, r.H_anchor, r.V_anchor], L, w, EA, P, ha, X, Z,
+                         links=(200, 400), slope=slope)

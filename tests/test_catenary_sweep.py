@@ -745,6 +745,21 @@ def test_random_sweep_raised_anchor_clump_buoy():
     assert counts["U-shape, clump contact, lifted arch"] >= 10 and below >= 50
 
 
+def test_random_sweep_raised_anchor_clump_buoy_mirrored():
+    """The same 400 lines seen from the fairlead (segments reversed, the fairlead as a raised
+    anchor, the buoy now before the clump): zero refusals, forces mirrored to 1e-9 of T (the
+    lines from the anchor are checked by closure above)."""
+    worst = 0.0
+    for L, w, EA, P, _, ha, _, X, Z in _raised_clump_buoy_cases(np.random.default_rng(20261218), 400):
+        r = solve_line(_items(L, w, EA, P), X, Z, 0.0, anchor_height=ha, n_points=2)
+        b = solve_line(_items(L[::-1], w[::-1], EA, P[::-1]), X, -Z, 0.0, anchor_height=Z + ha, n_points=2)
+        T = math.hypot(r.H_fairlead, r.V_fairlead)
+        worst = max(worst, abs(b.H_fairlead - r.H_anchor) / T, abs(b.V_fairlead + r.V_anchor) / T,
+                    abs(b.H_anchor - r.H_fairlead) / T, abs(b.V_anchor + r.V_fairlead) / T)
+    print(f"\nmirrored raised-anchor clump/buoy lines: largest force difference {worst:.2e} of T")
+    assert worst < 1e-9
+
+
 def test_random_sweep_raised_anchor_clump_buoy_sloped():
     """300 such lines on seabeds sloping -2..+2 deg (seed 20261219; fairlead heights as above,
     now above the sloped seabed): zero refusals (12 refused before), closure by the test's walk."""
