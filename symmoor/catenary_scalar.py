@@ -50,6 +50,15 @@ class NotCovered(Exception):
     """The inputs have no solution in the solver's model, or one it does not cover (reason)."""
 
 
+class _ArchAtClump(NotCovered):
+    """An arch's fairlead-side end stops at the clump weight at arc ``S[j]`` (the rise jumps
+    there); :func:`_solve_arch_at_clump` solves that configuration."""
+
+    def __init__(self, msg, j):
+        super().__init__(msg)
+        self.j = j
+
+
 def _asinhc(u):
     if abs(u) < 1e-4:
         return 1.0 - u * u / 6.0 + 0.075 * u ** 4
@@ -1675,8 +1684,12 @@ def _solve_arch(line, core_top, T0, gT0, s_top, g_top, flags, want_pieces, to_an
     lo, hi = core_top, s_top
     r = _arch(line, hi, T0, gT0, s_top, g_top, flags, to_anchor=to_anchor)
     if r is not None and r["rise"] > 0.0:
-        raise NotCovered("the arch would reach past the touchdown (the line would not rest on the "
-                             "seabed between them)")
+        why = "the arch would reach past the touchdown (the line would not rest on the seabed between them)"
+        S = _prefix(line)
+        c = next((j for j in range(1, line.n) if core_top < S[j] <= s_top and line.P[j - 1] > 0.0), None)
+        if c is not None and not to_anchor:   # it may end at a clump on the way, with a kink
+            raise _ArchAtClump(why, c)
+        raise NotCovered(why)
     s = 0.5 * (lo + hi)
     for _ in range(200):
         r = _arch(line, s, T0, gT0, s_top, g_top, flags, to_anchor=to_anchor)
@@ -1708,9 +1721,11 @@ def _solve_arch(line, core_top, T0, gT0, s_top, g_top, flags, want_pieces, to_an
         # just below): the arch would end at the clump with a kink, the clump partly resting
         S = _prefix(line)
         c = min(range(1, line.n), key=lambda j: abs(S[j] - s))
-        raise NotCovered(f"not covered: the arch over the buoyant element would end at the clump weight at "
-                         f"connection {line.n - c if line.mirrored else c} with a kink (the clump partly "
-                         f"resting at the arch's fairlead-side end)")
+        if to_anchor or abs(S[c] - s) > 1e-9 * line.Lt or line.P[c - 1] <= 0.0:
+            raise NotCovered("no arch over the buoyant element closes on the seabed")
+        raise _ArchAtClump(f"not covered: the arch over the buoyant element would end at the clump weight at "
+                           f"connection {line.n - c if line.mirrored else c} with a kink (the clump partly "
+                           f"resting at the arch's fairlead-side end)", c)
     m = len(gT0)
     c = r["grise"][m]
     ds = [-r["grise"][i] / c for i in range(m)]
@@ -1722,6 +1737,115 @@ def _solve_arch(line, core_top, T0, gT0, s_top, g_top, flags, want_pieces, to_an
         r[key] = red(r[key])
     r["s_hi"] = s
     return r
+
+
+def _net_below(line, s_hi, target):
+    """Arc ``s < s_hi`` below the buoyant element(s) where the net weight of ``[s, s_hi]``
+    (point bodies inside included), having fallen below ``target``, rises back to it inside a
+    weighted segment; ``None`` if it does not (or does so at a point body)."""
+    S, w, P = _prefix(line), line.w, line.P
+    N, top, seen = 0.0, s_hi, False
+    for j in range(line.n - 1, -1, -1):
+        if S[j] >= top:
+            continue
+        Nb = N + w[j] * (top - S[j])
+        seen = seen or Nb < target
+        if seen and N < target <= Nb and w[j] > 0.0:
+            return top - (target - N) / w[j]
+        N = Nb
+        if j:
+            Na = N + P[j - 1]
+            if seen and N < target <= Na:
+                return None
+            seen = seen or Na < target
+            N = Na
+        top = S[j]
+    return None
+
+
+def _solve_arch_at_clump(line, err, core, T0, gT0, s_top, g_top, flags, want):
+    """The arch over a buoyant element whose fairlead-side end stops at the clump weight at arc
+    ``S[j]`` with a kink: the line lies from ``s_top`` down to the clump (or the fairlead's hang
+    touches down on it), the clump rests with ``R = P' + N`` (``P'`` what would rest with no arch,
+    ``N < 0`` the net weight of the arch, which carries ``-N`` of the clump), and the arch lifts
+    off tangentially at ``s_lo``. The balance along the seabed at the clump gives the arch's
+    horizontal tension ``(T' - N (sin a + cb cos a)) cos a`` (``T'`` the seabed tension below the
+    clump with none of it carried);
+    the chord along the seabed (zero rise) fixes ``s_lo``, between the arch ending just below the
+    clump (``R = P``) and just above it (``R = 0``), where this joins the ordinary arches.
+    Gradients reduced to the caller's unknowns by implicit differentiation; ``None``-free dict as
+    :func:`_solve_arch` (``top_rest``: the clump's connection and resting weight)."""
+    S, w, P = _prefix(line), line.w, line.P
+    j = err.j
+    Sc = S[j]
+    ca, sa, t = line.ca, line.sa, line.t
+    k = sa + line.cbe * ca
+    m = len(gT0)
+    bp = [] if want else None
+    D, gD, T1, gT1 = line._bed(T0, list(gT0), _bed_items(line, _range(line, Sc, [0.0] * m, s_top, list(g_top))),
+                               flags, bp)
+    # the clump's weight resting if the arch carried none of it, and the seabed tension below
+    # it then: a clump lying at the bottom of the run, or the fairlead's touchdown clump (its
+    # hang carrying part of it, T0 already below it)
+    cr = getattr(line, "conn_rest", None)
+    if cr is not None and cr[0] == Sc == s_top and m == 2:
+        Pc, gPc = cr[1], list(cr[2]) + [0.0]
+    else:
+        Pc, gPc = P[j - 1], [0.0] * (m + 1)
+        T1, gT1 = T1 - Pc * k, list(gT1)
+    jb = next(i for i in range(line.n) if S[i] < core <= S[i + 1])
+    bottom = S[jb] if w[jb] < 0.0 else core          # the buoyant element's anchor-side end
+    s_a = _net_below(line, Sc, 0.0)                  # R = P: the arch ending just below the clump
+    s_b = _net_below(line, Sc, -Pc)                  # R = 0: ... just above it (if it exists)
+    if s_b is None:                                  # lift-off just below the buoyant element
+        s_b = bottom - 1e-9 * line.Lt
+    if Pc <= 0.0 or T1 <= 0.0 or s_a is None or not (s_a < s_b <= bottom):
+        raise err
+    e = [0.0] * m + [1.0]
+    z0 = [0.0] * (m + 1)
+    gT1e = list(gT1) + [0.0]
+
+    def at(s_lo, pieces=None):
+        rng = _range(line, s_lo, e, Sc, z0)
+        top = _susp_items(line, rng, 0.0, z0)[-1]
+        N, gN = top[3], top[4]                  # net weight of the arch (buoyant: < 0)
+        R = Pc + N
+        Ha = ca * (T1 - N * k)
+        gHa = [ca * (a - k * b) for a, b in zip(gT1e, gN)]
+        items = _susp_items(line, rng, Ha * t, [t * g for g in gHa])
+        x, gx, z, gz = line._susp(Ha, gHa, items, pieces)
+        return dict(x=x, gx=gx, z=z, gz=gz, Ha=Ha, gHa=gHa, R=R, gR=gN,
+                    rise=z - t * x, grise=[c - t * b for b, c in zip(gx, gz)])
+    fa, fb = at(s_a)["rise"], at(s_b)["rise"]
+    if fa * fb > 0.0 or at(s_a)["Ha"] <= 0.0:
+        raise err
+    lo, hi, flo = s_a, s_b, fa
+    s_lo = 0.5 * (lo + hi)
+    for _ in range(200):
+        r = at(s_lo)
+        f = r["rise"]
+        if abs(f) <= 1e-13 * line.Lt or hi - lo <= 1e-15 * line.Lt:
+            break
+        if (f > 0.0) == (flo > 0.0):
+            lo, flo = s_lo, f
+        else:
+            hi = s_lo
+        d = r["grise"][m]
+        sn = s_lo - f / d if d != 0.0 else -1.0
+        s_lo = sn if lo < sn < hi else 0.5 * (lo + hi)
+    ap = [] if want else None
+    r = at(s_lo, ap)
+    c = r["grise"][m]
+    ds = [-r["grise"][i] / c for i in range(m)]
+
+    def red(g):
+        return [g[i] + g[m] * ds[i] for i in range(m)]
+    Ha, gHa = r["Ha"], red(r["gHa"])
+    r["gR"] = [a + b for a, b in zip(r["gR"], gPc)]
+    return dict(s_lo=s_lo, gs_lo=ds, D=D, gD=gD, T=T1, gT=gT1, x=r["x"], gx=red(r["gx"]), z=r["z"],
+                gz=red(r["gz"]), T_lo=Ha / ca, gT_lo=[g / ca for g in gHa], rest=None, clipped=False,
+                VA=Ha * t, gVA=[t * g for g in gHa], Ha=Ha, gHa=gHa, bed_pieces=bp, arch_pieces=ap,
+                top_rest=(j - 1, r["R"]), s_hi=Sc)
 
 
 def branch_name(line, base):
@@ -1816,8 +1940,11 @@ def _walk(line, H, VB, Vt, td, pieces, flags):
         T = H * ca + (Vab - P[k]) * sa - cbe * ca * (P[k] - gab)
         gT = [ca - cbe * sa, sa + cbe * ca]
         s_top, g_top = S[k + 1], [0.0, 0.0]
+        line.conn_rest = (S[k + 1], P[k] - gab, [t, -1.0])   # the touchdown clump's resting part
     for j in range(k + 1, n):
         susp.append((j, L[j], [0.0, 0.0], Vt[j], g1))
+    if kind != "conn":
+        line.conn_rest = None
     x, gx, z, gz = line._susp(H, [1.0, 0.0], susp, None)
     want = pieces is not None
     sp = []
@@ -1886,7 +2013,10 @@ def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
             blocks.extend(bl)
             tents = sum(1 for b in bl if b and b[0][0] == "vert") if want else 1
             break
-        r = _solve_arch(line, core, T, gT, s_top, g_top, flags, want)
+        try:
+            r = _solve_arch(line, core, T, gT, s_top, g_top, flags, want)
+        except _ArchAtClump as err:            # the arch ends at the clump with a kink
+            r = _solve_arch_at_clump(line, err, core, T, gT, s_top, g_top, flags, want)
         if r["rest"] is not None and r["T_lo"] <= 0.0 and line.held and line.ha == 0.0:
             r["T_lo"], r["gT_lo"] = 0.0, [0.0] * m      # friction holds the rest with zero tension
         elif r["rest"] is not None and r["T_lo"] <= 0.0:
@@ -1906,6 +2036,8 @@ def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
         gz = [a + b for a, b in zip(gz, r["gz"])]
         if want:
             blocks.append(r["bed_pieces"][::-1])
+            if r.get("top_rest") is not None:      # the clump resting at the arch's upper end
+                blocks.append([("clump", r["top_rest"][0], r["top_rest"][1])])
             blocks.append(r["arch_pieces"])
             if r["rest"] is not None:
                 blocks.append([("clump", r["rest"][0], r["rest"][1])])

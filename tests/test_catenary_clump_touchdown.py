@@ -21,7 +21,7 @@ import pytest
 from oracles import chain_equilibrium
 from scipy.optimize import minimize
 
-from symmoor.catenary import CatenaryError, PointBody, solve_line
+from symmoor.catenary import PointBody, solve_line
 from symmoor.catenary_scalar import Line, solve
 from tests.test_catenary_sweep import _implied_lifted
 
@@ -286,26 +286,90 @@ def test_energy_minimum_rests_at_the_clump(case):
     assert math.isclose(z[0], case[4])
 
 
-# anchor on the seabed, chain / buoy / chain / clump / chain (cb = 0), from a seeded sample
+# anchor on the seabed, chain / buoy / chain / clump / chain (cb = 0), from a seeded sample (the
+# span is varied below)
 BUOY_FIRST = ([263.54148771776136, 116.03292550965081, 555.0835596325301],
               [2867.0967880862395, 2039.79622988953, 2123.6426117833594], 670033839.3823646,
               [-632383.8215278852, 669014.1715000407], 0.0, 739.551378791255, 43.08943704368405)
 
 
-def test_arch_ending_at_a_clump_is_refused_not_answered():
-    """The discrete chain's equilibrium has the arch over the buoy ending at the clump with a
-    kink, the clump resting there and the line lying beyond it: not covered from the anchor, so
-    refused naming it. Before, the solver stopped where the arch's rise jumps at the clump and
-    returned the equilibrium of the line without the clump (H 29 % below the chain's)."""
+def _buoy_first(X, B=None, Z=None):
+    L, w, EA, P, ha, X0, Z0 = BUOY_FIRST
+    P = [P[0] if B is None else -B, P[1]]
+    sol = solve(Line(L, w, [EA] * 3, P, 0.0, ha, 0.0), X, Z0 if Z is None else Z)
+    k = [i for i, p in enumerate(sol.pieces) if p[0] == "clump"]
+    pinned = bool(k) and sol.pieces[k[0] - 1][0] == "susp"      # the clump at the arch's upper end
+    return sol, pinned
+
+
+def test_arch_ending_at_a_clump():
+    """Anchor on the seabed: the arch over the buoy ends at the clump with a kink, the clump
+    resting there (the arch carries part of it), the line lying beyond. Against the discrete
+    chain (800 links; its contacts move node by node, so 1e-4 of T): end forces, contacts, the
+    clump's reaction. Before, the solver stopped where the arch's rise jumps at the clump and
+    returned the equilibrium of the line without the clump (H 29 % low at span 739.6 m)."""
     L, w, EA, P, ha, X, Z = BUOY_FIRST
-    o = chain_equilibrium(L, w, [EA] * 3, P, ha, X, Z, links=400)
-    c_buoy, c_clump = o["conn"]
-    assert 0.0 < o["reaction"][c_clump] < P[1] and o["z"][c_buoy] > 10.0
-    assert o["reaction"][c_clump - 1] == 0.0 < o["reaction"][c_clump + 1]    # kink, lying beyond
-    with pytest.raises(CatenaryError) as err:
-        solve_line(_items(BUOY_FIRST), X, Z, 0.0, n_points=2)
-    assert "not covered: the arch over the buoyant element would end at the clump weight at " \
-           "connection 2 with a kink" in str(err.value)
+    X = 830.0
+    sol, pinned = _buoy_first(X)
+    assert pinned and sol.branch == "touchdown, lifted arch"
+    o = chain_equilibrium(L, w, [EA] * 3, P, ha, X, Z, links=800)
+    T = math.hypot(sol.H, sol.V)
+    assert abs(sol.H - o["H_fairlead"]) <= 1e-4 * T and abs(sol.V - o["V_fairlead"]) <= 1e-4 * T
+    assert abs(sol.H_A - o["H_anchor"]) <= 1e-4 * T and sol.V_A == 0.0      # lying at the anchor
+    s, mine, rest = 0.0, [], None
+    for p in sol.pieces:
+        if p[0] in ("susp", "bed"):
+            if p[0] == "bed":
+                mine.append([s, s + p[2]])
+            s += p[2]
+        elif p[0] == "clump":
+            mine.append([s, s])
+            rest = p[2]
+    mine = [mine[0], [mine[1][0], mine[2][1]]]               # the clump joins the stretch beyond
+    theirs = _oracle_runs(o)
+    h = sum(L) / 800
+    assert len(theirs) == 2 and all(abs(a - b) <= 2 * h for u, v in zip(mine, theirs) for a, b in zip(u, v)), \
+        (mine, theirs)
+    c = o["conn"][1]                                          # the node's reaction less the half link
+    lying = o["reaction"][c] - 0.5 * w[2] * (o["s"][c + 1] - o["s"][c])   # lying beyond it
+    assert 0.0 < rest < P[1] and abs(rest - lying) <= 1e-3 * P[1], (rest, lying)
+
+
+@pytest.mark.parametrize("cb, slope", [(0.0, 0.0), (0.3, 0.0), (0.3, 2.0), (0.5, -2.0)])
+def test_arch_ending_at_a_clump_continuous(cb, slope):
+    """Forces continuous where the arch's upper end reaches the clump (a smaller buoy: the arch
+    ends tangentially below the lying clump), also with friction and on slopes (where the arch's
+    tension comes from the balance along the seabed at the clump, friction on its resting part)."""
+    L, w, EA, P, ha, X0, Z0 = BUOY_FIRST
+    X, Z = 830.0, Z0 + 830.0 * math.tan(math.radians(slope))
+
+    def at(B):
+        sol = solve(Line(L, w, [EA] * 3, [-B, P[1]], cb, 0.0, slope), X, Z)
+        k = [i for i, p in enumerate(sol.pieces) if p[0] == "clump"]
+        return np.array([sol.H, sol.V, sol.H_A, sol.V_A]), bool(k) and sol.pieces[k[0] - 1][0] == "susp"
+    a, b = 500e3, 560e3
+    assert not at(a)[1] and at(b)[1]
+    for _ in range(60):
+        m = 0.5 * (a + b)
+        if at(m)[1]:
+            b = m
+        else:
+            a = m
+    fa, fb = at(a)[0], at(b)[0]
+    assert abs(fa - fb).max() <= 1e-6 * abs(fa).max(), (fa, fb)
+
+
+def test_arch_ending_at_a_clump_stiffness():
+    """Stiffness of the arch ending at the clump against central differences."""
+    Z = BUOY_FIRST[6]
+    r = _buoy_first(830.0)[0]
+    d = 1e-4
+    fd = np.empty((2, 2))
+    for j, (dx, dz) in enumerate([(d, 0.0), (0.0, d)]):
+        p, m = _buoy_first(830.0 + dx, Z=Z + dz), _buoy_first(830.0 - dx, Z=Z - dz)
+        assert p[1] and m[1]
+        fd[:, j] = [(p[0].H - m[0].H) / (2 * d), (p[0].V - m[0].V) / (2 * d)]
+    assert np.allclose(r.K, fd, rtol=1e-5, atol=1e-5 * np.abs(fd).max()), (r.K, fd)
 
 
 # raised anchor 30 m up, chain 300 m / clump 300 kN / chain 400 m, fairlead 40 m above a sloped seabed
