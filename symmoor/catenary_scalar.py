@@ -633,6 +633,8 @@ def _slack_slide(line: Line, X, hB):
     if hb is None:
         return None
     sB, VB, kvB, pB, _ = hb
+    if line.lift:
+        return slide_lift(line, X, sB, VB, kvB, pB)
     ca, sa, cbe = line.ca, line.sa, line.cbe
     D = X / ca
     qp = -sa - cbe * ca                 # tension rise toward the anchor per unit weight
@@ -1929,8 +1931,11 @@ def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
 def _zero_tension_tail(line, T, gT, s_top, g_top, flags, want):
     """If the seabed friction takes the tension to zero before the next buoyant element can lift
     an arch, the rest of the line lies with zero tension (held where it lies) and each buoyant
-    element in it stands up as a vertical tent: ``(D, gD, blocks)``; else ``None``."""
-    if not line.held or line.cbe == 0.0:
+    element in it stands up as a vertical tent: ``(D, gD, blocks)``; else ``None``. On a seabed
+    rising toward the fairlead that does not hold the line (friction below tan(slope)) the
+    zero-tension part slides down to the anchor and piles there, the tent standing over the pile
+    (its legs come down into it)."""
+    if not ((line.held and line.cbe > 0.0) or (not line.held and line.sa > 0.0)):
         return None
     m = len(gT)
     z0 = [0.0] * m
@@ -2406,3 +2411,75 @@ def _solve3(A, b):
         M = [[b[i] if j == c else A[i][j] for j in range(3)] for i in range(3)]
         out.append(det(M) / d)
     return out
+
+
+# --------------------------------------------------------------------------------------------
+# slack line sliding toward the fairlead (friction below tan(slope)) with a buoyant element
+# in its taut part: arches over it
+# --------------------------------------------------------------------------------------------
+def slide_lift(line, X, sB, VB, kvB, pB):
+    """``slack, piled at the fairlead`` with buoyant elements: the taut part ``[0, x]`` (zero
+    tension at ``x``, rising toward the anchor by ``w (|sin a| - cb cos a)`` per metre) marched
+    from ``x`` toward the anchor, lifting an arch around each buoyant element in it
+    (:func:`_bed_walk`); ``x`` is solved so the taut part with its arches reaches the foot of the
+    fairlead's hang (``X`` from the anchor); the rest up to the foot is piled there. Raises
+    :class:`NotCovered` if a buoyant element would lie in the pile."""
+    ca = line.ca
+    tiny = 1e-15 * (abs(line.W) + sum(abs(p) for p in line.P) + 1.0)   # the tension starts at 0+
+    core = _first_buoyant(line, sB)
+    S = _prefix(line)
+    pile = (f"{_buoyant_name(line, _buoyant_index(line))} would stand at the pile of a line sliding down "
+            "the slope (friction below tan(slope)): too little tension below it for an arch, and a "
+            "tent over the pile is not covered")
+    if core is None:
+        return None                              # the buoyant element hangs from the fairlead
+
+    def ext(x, pieces=None):
+        flags: set = set()
+        out = _bed_walk(line, tiny, [0.0], x, [1.0], 0.0, [0.0], 0.0, [0.0], [], pieces, flags)
+        if flags:
+            raise NotCovered(_flag_text(line, sorted(flags)))
+        return out
+    lo, hi = core, sB
+    try:
+        if ext(hi)[0] < X:
+            return None                          # too short to slide: taut (Newton)
+    except NotCovered:
+        return None
+    x = 0.5 * (lo + hi)
+    for _ in range(200):
+        try:
+            r = ext(x)
+        except NotCovered:                       # no arch this close to the pile: x lies higher
+            lo = x
+            x = 0.5 * (lo + hi)
+            continue
+        f, df = r[0] - X, r[2][0][0]
+        if abs(f) <= 1e-13 * line.Lt:
+            break
+        if f > 0.0:
+            hi = x
+        else:
+            lo = x
+        if hi - lo <= 1e-15 * line.Lt:
+            break
+        xn = x - f / df if df > 0.0 else -1.0
+        x = xn if lo < xn < hi else 0.5 * (lo + hi)
+    pieces: list[Piece] = []
+    try:
+        Xr, Zr, J, HA, VA, gHA, gVA = ext(x, pieces)
+    except NotCovered:
+        raise NotCovered(pile) from None
+    if abs(Xr - X) > 1e-9 * line.Lt:
+        raise NotCovered(pile)
+    name = branch_name(line, "slack, piled at the fairlead")
+    for j in range(line.n):                      # piled at the foot: the arc [x, sB]
+        a, c = max(x, S[j]), min(S[j + 1], sB)
+        if c > a:
+            pieces.append(("pile", j, c - a))
+    pieces += pB
+    t = line.t
+    dXdx = J[0][0]
+    dA = [[gHA[0] / dXdx, 0.0], [gVA[0] / dXdx, 0.0]]
+    grounded = sum(p[2] for p in pieces if p[0] in ("bed", "pile"))
+    return Solution(0.0, VB, HA, VA, [[0.0, 0.0], [-t * kvB, kvB]], grounded, name, pieces, 0, dA)

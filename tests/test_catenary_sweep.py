@@ -19,6 +19,7 @@ import collections
 import math
 
 import numpy as np
+import pytest
 
 from symmoor.catenary import CatenaryError, PointBody, solve_line
 
@@ -338,6 +339,7 @@ class _Arc:
 
     def __init__(self, L, w, EA, P):
         self.L, self.w, self.EA, self.P = L, w, EA, P
+        self.held = True            # zero-tension seabed parts stay put (else: piled, no extent)
         self.S = [0.0]
         for v in L:
             self.S.append(self.S[-1] + v)
@@ -415,12 +417,13 @@ class _Arc:
             r = rate(j)
             l = hi - lo
             u = min(l, T / r) if r > 0.0 else l          # stretched length
-            D += l + _lin_int(lambda s, T=T, r=r: max(T - r * s, 0.0), 0.0, u) / self.EA[j]
+            # zero tension beyond u: lies straight where friction holds it, else slid and piled
+            D += (l if self.held else u) + _lin_int(lambda s, T=T, r=r: max(T - r * s, 0.0), 0.0, u) / self.EA[j]
             T = max(T - r * l - p * r / self.w[j], 0.0)  # a lying clump at lo: P (sin a + cb cos a)
         return D, T
 
 
-def _implied_lifted(case, r, root=None):
+def _implied_lifted(case, r, root=None, start=None):
     """Closure of an arch/tent configuration from the returned fairlead forces: the test shoots
     for each arch's ends (net weight zero, chord along the seabed) by brentq on its own
     quadrature; returns (dX, dZ, H_A, V_A, grounded).
@@ -435,11 +438,16 @@ def _implied_lifted(case, r, root=None):
     a = math.radians(slope)
     ca, sa, t = math.cos(a), math.sin(a), math.tan(a)
     ln = _Arc(L, w, EA, P)
+    ln.held = cb * ca >= abs(sa)
     Lt = ln.S[-1]
     H, V = r.H_fairlead, r.V_fairlead
     rate = lambda j: w[j] * (sa + cb * ca)          # noqa: E731
     extra = 0.0                     # resting part of a clump at `cur` the anchor's hang may carry
-    if r.branch.startswith("seabed"):
+    if start is not None:                           # (arc, tension, x, z) where the walk starts
+        cur, T, x, z = start
+    elif r.branch.startswith("slack, piled at the fairlead"):
+        return _implied_slide(case, r, ln)
+    elif r.branch.startswith("seabed"):
         cur, T, x, z = Lt, math.hypot(H, V), 0.0, 0.0
     else:                                           # hang from the fairlead to the tangent point
         cands, VV = [], V                           # (V = H tan a; the one on the seabed, below)
@@ -590,6 +598,40 @@ def _implied_lifted(case, r, root=None):
 
 
 FOLDS: list = []          # cases closed through the fold's arches (_closure_lifted)
+
+
+def _implied_slide(case, r, ln):
+    """A slack line sliding toward the fairlead with arches in its taut part: the test's vertical
+    hang from the fairlead to its foot (arc sB), then its own 1-D solve for the arc x where the
+    taut part starts (zero tension, rising toward the anchor; [x, sB] piled at the foot): the walk
+    from x to the anchor must reach the foot's distance X. Returns the walk's (dX, dZ, H_A, V_A,
+    grounded) at that x (dX = 0 by construction; dZ, the anchor force and the grounded length
+    are the checks)."""
+    from scipy.optimize import brentq
+    L, w, EA, P, cb, ha, slope, X, Z = case
+    t = math.tan(math.radians(slope))
+    Lt = ln.S[-1]
+    V, sB = r.V_fairlead, Lt                        # vertical hang: V falls to 0 at the foot
+    for j in range(len(L) - 1, -1, -1):
+        if V <= w[j] * L[j]:
+            sB = ln.S[j] + L[j] - V / w[j]
+            break
+        V -= w[j] * L[j] + (P[j - 1] if j else 0.0)
+    zB = ln.suspended(0.0, 0.0, sB, Lt, t)[1]       # the hang's height
+
+    def f(x):
+        return _implied_lifted(case, r, start=(x, 1e-300, 0.0, zB))[0]
+    core = ln.buoyant_top(sB)
+    vals = []
+    for x in np.linspace(sB, core, 41)[:-1]:
+        try:
+            vals.append((x, f(x)))
+        except ValueError:
+            break
+    br = next((a, b) for (a, fa), (b, fb) in zip(vals, vals[1:]) if fa * fb <= 0.0)
+    x = brentq(f, br[1], br[0], xtol=1e-14 * Lt)
+    dX, dZ, HA, VA, g = _implied_lifted(case, r, start=(x, 1e-300, 0.0, zB))
+    return dX, dZ, HA, VA, g + sB - x
 
 
 def _closure_lifted(case, r):
@@ -778,3 +820,79 @@ def test_random_sweep_arch_at_a_clump_sloped():
           f"the fairlead)")
     assert resting >= 30 and up >= 10 and down >= 10 and len(FOLDS) >= 3
     assert counts["touchdown, lifted arch"] >= 50 and counts["touchdown, lifted tent"] >= 20
+
+
+def test_random_sweep_arch_at_a_clump_frictionless_slopes():
+    """The clump/buoy lines on frictionless seabeds sloping +-3 deg (the zero-tension part slides):
+    falling toward the fairlead, a slack line slides to the foot of the fairlead's hang and piles
+    there, its taut part lifting an arch over the buoy (``slack, piled at the fairlead, lifted
+    arch``); rising, the part where the tension runs out slides to the anchor and piles there, the
+    buoy standing over the pile as a tent. Closure by the test's walk (for the slide its own 1-D
+    solve for the start of the taut part, the anchor force and grounded length compared). The one
+    refusal left (docs/catenary.md): on a rising seabed, a clump where the arch leaves the seabed
+    whose resting part would slide down (its share of the slope weight exceeds the arch's pull)."""
+    from symmoor.catenary_scalar import Line, solve
+    cases = _clump_lift_cases(np.random.default_rng(20261219), 240, slope_deg=3.0, cbs=(0.0,))
+    ok, refused = [], []
+    for c in cases:
+        L, w, EA, P, cb, ha, slope, X, Z = c
+        try:
+            solve_line(_items(L, w, EA, P), X, Z, cb, anchor_height=ha, seabed_slope_deg=slope, n_points=2)
+            ok.append(c)
+        except CatenaryError as err:
+            refused.append((c, str(err)))
+    counts = _lifted_sweep(ok, "arches over a buoy next to a clump, frictionless seabed +-3 deg")
+    print(f"  refused: {len(refused)} (a clump at the arch's lift-off that would slide, rising seabed)")
+    for c, msg in refused:
+        assert c[6] > 0.0 and "would take all the seabed tension below it" in msg, msg
+    assert len(refused) <= 0.02 * len(cases)
+    assert counts["slack, piled at the fairlead, lifted arch"] >= 30 and counts["touchdown, lifted arch"] >= 50
+    # the anchor force's derivative of the slide (H = 0 at the fairlead) against central differences
+    n = 0
+    for L, w, EA, P, cb, ha, slope, X, Z in ok:
+        line = Line(L, w, EA, P, cb, ha, slope)
+        sol = solve(line, X, Z)
+        if not sol.branch.startswith("slack, piled") or n >= 5:
+            continue
+        n += 1
+        h = 1e-4 * X
+        t = math.tan(math.radians(slope))
+        a, b = solve(line, X + h, Z), solve(line, X - h, Z)
+        fd = [(a.H_A - b.H_A) / (2 * h), (a.V_A - b.V_A) / (2 * h)]
+        assert abs(sol.dA[0][0] - fd[0]) <= 1e-5 * abs(fd[0]) and abs(sol.dA[1][0] - fd[1]) <= 1e-5 * abs(fd[0])
+        a, b = solve(line, X, Z + h), solve(line, X, Z - h)     # the hang alone changes
+        assert a.H_A == pytest.approx(b.H_A, rel=1e-12) and sol.dA[0][1] == 0.0
+        assert sol.K[1][1] > 0.0 and sol.K[1][0] == pytest.approx(-t * sol.K[1][1])
+    assert n == 5
+
+
+def test_tent_over_the_pile_on_a_frictionless_rising_seabed():
+    """Frictionless seabed rising 2.44 deg toward the fairlead: below the touchdown the tension
+    falls to zero before the buoy; the rest slides down to the anchor and piles there, the buoy
+    stands over the pile as a vertical tent (both legs into the pile, zero anchor force). Closure
+    by the test's walk; continuous into the arch that forms as the fairlead moves out."""
+    from symmoor.catenary_scalar import Line, solve
+    case = ([389.14983428839184, 133.73697274744606, 1318.2811447872875],
+            [2893.273943107053, 2900.742621202469, 2438.9005101645657], [1470857250.651926] * 3,
+            [344078.41972930555, -304682.2827451202], 0.0, 0.0, 2.4418118091650376,
+            1108.426713649712, 203.81520219465506)
+    L, w, EA, P, cb, ha, slope, X, Z = case
+    r = solve_line(_items(L, w, EA, P), X, Z, cb, seabed_slope_deg=slope, n_points=2)
+    assert r.branch == "touchdown, lifted tent" and r.H_anchor == 0.0 and r.V_anchor == 0.0
+    dX, dZ, HA, VA, g = _closure_lifted(case, r)
+    assert math.hypot(dX, dZ) < 1e-9 * sum(L) and abs(g - r.grounded_length) < 1e-9 * sum(L)
+    line = Line(L, w, EA, P, cb, ha, slope)
+    kinds = [p[0] for p in solve(line, X, Z).pieces]
+    i = kinds.index("vert")
+    assert "pile" in kinds[:i] and "pile" in kinds[i + 2:i + 4]       # piled on both sides
+    t = math.tan(math.radians(slope))
+    hB = Z - X * t
+    prev, seen = None, set()
+    for Xi in np.linspace(X, 1.2 * X, 121):                             # into the arch
+        s = solve(line, Xi, hB + Xi * t)
+        seen.add(s.branch)
+        if prev is not None:
+            k = max(abs(v) for row in prev.K + s.K for v in row) * math.hypot(1.0, t)
+            assert math.hypot(s.H - prev.H, s.V - prev.V) <= 2.0 * k * (0.2 * X / 120) + 1e-6 * s.H
+        prev = s
+    assert seen == {"touchdown, lifted tent", "touchdown, lifted arch"}
