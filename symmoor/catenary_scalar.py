@@ -2424,7 +2424,6 @@ def slide_lift(line, X, sB, VB, kvB, pB):
     (:func:`_bed_walk`); ``x`` is solved so the taut part with its arches reaches the foot of the
     fairlead's hang (``X`` from the anchor); the rest up to the foot is piled there. Raises
     :class:`NotCovered` if a buoyant element would lie in the pile."""
-    ca = line.ca
     tiny = 1e-15 * (abs(line.W) + sum(abs(p) for p in line.P) + 1.0)   # the tension starts at 0+
     core = _first_buoyant(line, sB)
     S = _prefix(line)
