@@ -230,9 +230,8 @@ def test_arch_from_the_anchor_lifts_it():
     ([ch(600.0)], 200.0, 50.0, dict(anchor_height=50.0, seabed_slope_deg=5.0), "slide"),
     # a slack line whose buoy would reach into the fairlead's vertical hang (a fold in the water)
     ([ch(400.0), PointBody(-50e3), ch(60.0)], 300.0, 50.0, {}, "vertical fold"),
-    # a buoy in the part of a line that slides down a seabed steeper than its friction
-    ([ch(400.0), PointBody(-50e3), ch(400.0)], 700.0, 100.0 - 700.0 * math.tan(math.radians(3.0)),
-     dict(seabed_slope_deg=-3.0), "slides down the slope"),
+    # (a buoy in the taut part of a line that slides down a seabed steeper than its friction now
+    # lifts an arch there: tests/test_catenary_sweep.py::test_slide_with_an_arch)
 ])
 def test_still_refused_with_a_reason(segs, X, Z, kw, why):
     with pytest.raises(CatenaryError, match=why):

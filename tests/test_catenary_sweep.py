@@ -908,3 +908,38 @@ def test_tent_over_the_pile_on_a_frictionless_rising_seabed():
             assert math.hypot(s.H - prev.H, s.V - prev.V) <= 2.0 * k * (0.2 * X / 120) + 1e-6 * s.H
         prev = s
     assert seen == {"touchdown, lifted tent", "touchdown, lifted arch"}
+
+
+def test_slide_with_an_arch():
+    """Chain 400 m / buoy 50 kN / chain 400 m (w 1000 N/m) on a frictionless seabed falling 3 deg
+    toward the fairlead, 100 m below it, span 600 m: the slack line slides to the foot of the
+    fairlead's hang and piles there; the buoy, in the taut part, lifts an arch (refused before as
+    "lies in the part of the line that slides"). Checked by the test's own walk and a closed form
+    of the fairlead: H = 0, V = w * (hang length), the hang as long as the fairlead is high (plus
+    its stretch)."""
+    L, w, EA, P = [400.0, 400.0], [1000.0, 1000.0], [1e9, 1e9], [-50e3]
+    X, slope = 600.0, -3.0
+    Z = 100.0 + X * math.tan(math.radians(slope))
+    r = solve_line(_items(L, w, EA, P), X, Z, 0.0, seabed_slope_deg=slope, n_points=2)
+    assert r.branch == "slack, piled at the fairlead, lifted arch"
+    assert r.H_fairlead == 0.0
+    lh = r.V_fairlead / 1000.0                       # the hang: h = l + w l^2 / (2 EA)
+    assert lh + 1000.0 * lh * lh / 2e9 == pytest.approx(100.0, rel=1e-12)
+    case = (L, w, EA, P, 0.0, 0.0, slope, X, Z)
+    dX, dZ, HA, VA, g = _closure_lifted(case, r)
+    T = r.V_fairlead + 1000.0 * 800.0
+    assert math.hypot(dX, dZ) < 1e-9 * 800.0 and math.hypot(HA - r.H_anchor, VA - r.V_anchor) < 1e-9 * T
+    assert abs(g - r.grounded_length) < 1e-9 * 800.0
+    assert r.H_anchor > 0.0 and r.V_anchor < 0.0          # the taut part pulls along the slope
+    # continuous into the touchdown (H > 0) as the pile runs out, fairlead and anchor forces
+    t = math.tan(math.radians(slope))
+    prev, seen = None, set()
+    for Xi in np.linspace(640.0, 700.0, 241):
+        s = solve_line(_items(L, w, EA, P), Xi, 100.0 + Xi * t, 0.0, seabed_slope_deg=slope, n_points=2)
+        seen.add(s.branch)
+        if prev is not None:
+            k = np.abs(np.concatenate([prev.stiffness, s.stiffness])).max() * 2.0 + 2e3
+            assert math.hypot(s.H_fairlead - prev.H_fairlead, s.V_fairlead - prev.V_fairlead) <= k * 0.25
+            assert math.hypot(s.H_anchor - prev.H_anchor, s.V_anchor - prev.V_anchor) <= k * 0.25
+        prev = s
+    assert seen == {"slack, piled at the fairlead, lifted arch", "touchdown, lifted arch"}
