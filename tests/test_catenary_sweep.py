@@ -556,7 +556,11 @@ def _implied_lifted(case, r, root=None, start=None):
             return za - t * xa
         try:
             if root is not None:                    # the root-th arch with positive end tension
-                grid = np.linspace(core, cur, 801)[1:-1]
+                # arches with a small end tension end just above where it runs out (s0):
+                # a grid dense there (geometric in s - s0) and linear over the rest
+                s0 = brentq(lambda v: ln.bed(T, v, cur, rate)[1] - 1e-300, core, cur) if Tc <= 0.0 else core
+                grid = np.unique(np.concatenate([np.linspace(core, cur, 801)[1:-1],
+                                                 s0 + np.geomspace(1e-12 * Lt, cur - s0, 801)[:-1]]))
                 g = [rise(v) if ln.bed(T, v, cur, rate)[1] > 0.0 else None for v in grid]
                 brk = [(a, b) for a, b, fa, fb in zip(grid, grid[1:], g, g[1:])
                        if fa is not None and fb is not None and fa * fb < 0.0]
@@ -958,3 +962,17 @@ def test_slide_with_an_arch():
             assert math.hypot(s.H_anchor - prev.H_anchor, s.V_anchor - prev.V_anchor) <= k * 0.25
         prev = s
     assert seen == {"slack, piled at the fairlead, lifted arch", "touchdown, lifted arch"}
+
+
+@pytest.mark.studies
+def test_random_sweep_clump_buoy_wide():
+    """Heavier: 1600 clump/buoy lines on seabeds within +-5 deg, cb 0, 0.1, 0.3, 1, 1.5, 2 (seeds
+    30-33): zero failures, closure by the test's walk (docs/catenary.md quotes the counts)."""
+    counts = collections.Counter()
+    FOLDS.clear()
+    for seed in range(30, 34):
+        cases = _clump_lift_cases(np.random.default_rng(seed), 400, slope_deg=5.0,
+                                  cbs=(0.0, 0.1, 0.3, 1.0, 1.5, 2.0))
+        counts += _lifted_sweep(cases, f"clump/buoy lines, +-5 deg, seed {seed}")
+    print(f"total {sum(counts.values())}, the fold: {len(FOLDS)}")
+    assert sum(counts.values()) == 1600
