@@ -558,7 +558,8 @@ def _implied_lifted(case, r, root=None, start=None):
             if root is not None:                    # the root-th arch with positive end tension
                 # arches with a small end tension end just above where it runs out (s0):
                 # a grid dense there (geometric in s - s0) and linear over the rest
-                s0 = brentq(lambda v: ln.bed(T, v, cur, rate)[1] - 1e-300, core, cur) if Tc <= 0.0 else core
+                s0 = brentq(lambda v, T=T, cur=cur: ln.bed(T, v, cur, rate)[1] - 1e-300, core, cur) \
+                    if Tc <= 0.0 else core
                 grid = np.unique(np.concatenate([np.linspace(core, cur, 801)[1:-1],
                                                  s0 + np.geomspace(1e-12 * Lt, cur - s0, 801)[:-1]]))
                 g = [rise(v) if ln.bed(T, v, cur, rate)[1] > 0.0 else None for v in grid]
