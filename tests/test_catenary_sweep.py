@@ -560,11 +560,14 @@ def _implied_lifted(case, r, root=None, start=None):
                 # a grid dense there (geometric in s - s0) and linear over the rest
                 s0 = brentq(lambda v, T=T, cur=cur: ln.bed(T, v, cur, rate)[1] - 1e-300, core, cur) \
                     if Tc <= 0.0 else core
-                grid = np.unique(np.concatenate([np.linspace(core, cur, 801)[1:-1],
-                                                 s0 + np.geomspace(1e-12 * Lt, cur - s0, 801)[:-1]]))
-                g = [rise(v) if ln.bed(T, v, cur, rate)[1] > 0.0 else None for v in grid]
-                brk = [(a, b) for a, b, fa, fb in zip(grid, grid[1:], g, g[1:])
-                       if fa is not None and fb is not None and fa * fb < 0.0]
+                key = (tuple(L), tuple(P), slope, cb, cur, T)
+                if key not in _BRACKETS:            # (the same walk for each root: scan once)
+                    grid = np.unique(np.concatenate([np.linspace(core, cur, 801)[1:-1],
+                                                     s0 + np.geomspace(1e-12 * Lt, cur - s0, 801)[:-1]]))
+                    g = [rise(v) if ln.bed(T, v, cur, rate)[1] > 0.0 else None for v in grid]
+                    _BRACKETS[key] = [(a, b) for a, b, fa, fb in zip(grid, grid[1:], g, g[1:])
+                                      if fa is not None and fb is not None and fa * fb < 0.0]
+                brk = _BRACKETS[key]
                 if root >= len(brk):
                     raise ValueError("no such arch")
                 s_hi = brentq(rise, *brk[root], xtol=1e-14 * Lt)
@@ -603,6 +606,7 @@ def _implied_lifted(case, r, root=None, start=None):
 
 
 FOLDS: list = []          # cases closed through the fold's arches (_closure_lifted)
+_BRACKETS: dict = {}      # root brackets of the fold's arch closure per walk state
 
 
 def _implied_slide(case, r, ln):
@@ -648,6 +652,7 @@ def _closure_lifted(case, r):
     if math.hypot(out[0], out[1]) <= CLOSE * Lt or "tent" in r.branch:
         return out
     FOLDS.append(case)
+    _BRACKETS.clear()
     for k in range(3):
         try:
             o = _implied_lifted(case, r, root=k)
