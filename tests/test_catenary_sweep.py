@@ -19,6 +19,7 @@ import collections
 import math
 
 import numpy as np
+import pytest
 
 from symmoor.catenary import CatenaryError, PointBody, solve_line
 
@@ -338,6 +339,7 @@ class _Arc:
 
     def __init__(self, L, w, EA, P):
         self.L, self.w, self.EA, self.P = L, w, EA, P
+        self.held = True            # zero-tension seabed parts stay put (else: piled, no extent)
         self.S = [0.0]
         for v in L:
             self.S.append(self.S[-1] + v)
@@ -415,12 +417,13 @@ class _Arc:
             r = rate(j)
             l = hi - lo
             u = min(l, T / r) if r > 0.0 else l          # stretched length
-            D += l + _lin_int(lambda s, T=T, r=r: max(T - r * s, 0.0), 0.0, u) / self.EA[j]
+            # zero tension beyond u: lies straight where friction holds it, else slid and piled
+            D += (l if self.held else u) + _lin_int(lambda s, T=T, r=r: max(T - r * s, 0.0), 0.0, u) / self.EA[j]
             T = max(T - r * l - p * r / self.w[j], 0.0)  # a lying clump at lo: P (sin a + cb cos a)
         return D, T
 
 
-def _implied_lifted(case, r, root=None):
+def _implied_lifted(case, r, root=None, start=None):
     """Closure of an arch/tent configuration from the returned fairlead forces: the test shoots
     for each arch's ends (net weight zero, chord along the seabed) by brentq on its own
     quadrature; returns (dX, dZ, H_A, V_A, grounded).
@@ -435,11 +438,16 @@ def _implied_lifted(case, r, root=None):
     a = math.radians(slope)
     ca, sa, t = math.cos(a), math.sin(a), math.tan(a)
     ln = _Arc(L, w, EA, P)
+    ln.held = cb * ca >= abs(sa)
     Lt = ln.S[-1]
     H, V = r.H_fairlead, r.V_fairlead
     rate = lambda j: w[j] * (sa + cb * ca)          # noqa: E731
     extra = 0.0                     # resting part of a clump at `cur` the anchor's hang may carry
-    if r.branch.startswith("seabed"):
+    if start is not None:                           # (arc, tension, x, z) where the walk starts
+        cur, T, x, z = start
+    elif r.branch.startswith("slack, piled at the fairlead"):
+        return _implied_slide(case, r, ln)
+    elif r.branch.startswith("seabed"):
         cur, T, x, z = Lt, math.hypot(H, V), 0.0, 0.0
     else:                                           # hang from the fairlead to the tangent point
         cands, VV = [], V                           # (V = H tan a; the one on the seabed, below)
@@ -548,10 +556,18 @@ def _implied_lifted(case, r, root=None):
             return za - t * xa
         try:
             if root is not None:                    # the root-th arch with positive end tension
-                grid = np.linspace(core, cur, 801)[1:-1]
-                g = [rise(v) if ln.bed(T, v, cur, rate)[1] > 0.0 else None for v in grid]
-                brk = [(a, b) for a, b, fa, fb in zip(grid, grid[1:], g, g[1:])
-                       if fa is not None and fb is not None and fa * fb < 0.0]
+                # arches with a small end tension end just above where it runs out (s0):
+                # a grid dense there (geometric in s - s0) and linear over the rest
+                s0 = brentq(lambda v, T=T, cur=cur: ln.bed(T, v, cur, rate)[1] - 1e-300, core, cur) \
+                    if Tc <= 0.0 else core
+                key = (tuple(L), tuple(P), slope, cb, cur, T)
+                if key not in _BRACKETS:            # (the same walk for each root: scan once)
+                    grid = np.unique(np.concatenate([np.linspace(core, cur, 801)[1:-1],
+                                                     s0 + np.geomspace(1e-12 * Lt, cur - s0, 801)[:-1]]))
+                    g = [rise(v) if ln.bed(T, v, cur, rate)[1] > 0.0 else None for v in grid]
+                    _BRACKETS[key] = [(a, b) for a, b, fa, fb in zip(grid, grid[1:], g, g[1:])
+                                      if fa is not None and fb is not None and fa * fb < 0.0]
+                brk = _BRACKETS[key]
                 if root >= len(brk):
                     raise ValueError("no such arch")
                 s_hi = brentq(rise, *brk[root], xtol=1e-14 * Lt)
@@ -590,6 +606,41 @@ def _implied_lifted(case, r, root=None):
 
 
 FOLDS: list = []          # cases closed through the fold's arches (_closure_lifted)
+_BRACKETS: dict = {}      # root brackets of the fold's arch closure per walk state
+
+
+def _implied_slide(case, r, ln):
+    """A slack line sliding toward the fairlead with arches in its taut part: the test's vertical
+    hang from the fairlead to its foot (arc sB), then its own 1-D solve for the arc x where the
+    taut part starts (zero tension, rising toward the anchor; [x, sB] piled at the foot): the walk
+    from x to the anchor must reach the foot's distance X. Returns the walk's (dX, dZ, H_A, V_A,
+    grounded) at that x (dX = 0 by construction; dZ, the anchor force and the grounded length
+    are the checks)."""
+    from scipy.optimize import brentq
+    L, w, EA, P, cb, ha, slope, X, Z = case
+    t = math.tan(math.radians(slope))
+    Lt = ln.S[-1]
+    V, sB = r.V_fairlead, Lt                        # vertical hang: V falls to 0 at the foot
+    for j in range(len(L) - 1, -1, -1):
+        if V <= w[j] * L[j]:
+            sB = ln.S[j] + L[j] - V / w[j]
+            break
+        V -= w[j] * L[j] + (P[j - 1] if j else 0.0)
+    zB = ln.suspended(0.0, 0.0, sB, Lt, t)[1]       # the hang's height
+
+    def f(x):
+        return _implied_lifted(case, r, start=(x, 1e-300, 0.0, zB))[0]
+    core = ln.buoyant_top(sB)
+    vals = []
+    for x in np.linspace(sB, core, 41)[:-1]:
+        try:
+            vals.append((x, f(x)))
+        except ValueError:
+            break
+    br = next((a, b) for (a, fa), (b, fb) in zip(vals, vals[1:]) if fa * fb <= 0.0)
+    x = brentq(f, br[1], br[0], xtol=1e-14 * Lt)
+    dX, dZ, HA, VA, g = _implied_lifted(case, r, start=(x, 1e-300, 0.0, zB))
+    return dX, dZ, HA, VA, g + sB - x
 
 
 def _closure_lifted(case, r):
@@ -601,6 +652,7 @@ def _closure_lifted(case, r):
     if math.hypot(out[0], out[1]) <= CLOSE * Lt or "tent" in r.branch:
         return out
     FOLDS.append(case)
+    _BRACKETS.clear()
     for k in range(3):
         try:
             o = _implied_lifted(case, r, root=k)
@@ -805,3 +857,128 @@ def test_random_sweep_arch_at_a_clump_sloped():
           f"the fairlead)")
     assert resting >= 30 and up >= 10 and down >= 10 and len(FOLDS) >= 3
     assert counts["touchdown, lifted arch"] >= 50 and counts["touchdown, lifted tent"] >= 20
+
+
+def test_random_sweep_arch_at_a_clump_frictionless_slopes():
+    """The clump/buoy lines on frictionless seabeds sloping +-3 deg (the zero-tension part slides):
+    falling toward the fairlead, a slack line slides to the foot of the fairlead's hang and piles
+    there, its taut part lifting an arch over the buoy (``slack, piled at the fairlead, lifted
+    arch``); rising, the part where the tension runs out slides to the anchor and piles there, the
+    buoy standing over the pile as a tent. Closure by the test's walk (for the slide its own 1-D
+    solve for the start of the taut part, the anchor force and grounded length compared). The one
+    refusal left (docs/catenary.md): on a rising seabed, a clump where the arch leaves the seabed
+    whose resting part would slide down (its share of the slope weight exceeds the arch's pull)."""
+    from symmoor.catenary_scalar import Line, solve
+    cases = _clump_lift_cases(np.random.default_rng(20261219), 240, slope_deg=3.0, cbs=(0.0,))
+    ok, refused = [], []
+    for c in cases:
+        L, w, EA, P, cb, ha, slope, X, Z = c
+        try:
+            solve_line(_items(L, w, EA, P), X, Z, cb, anchor_height=ha, seabed_slope_deg=slope, n_points=2)
+            ok.append(c)
+        except CatenaryError as err:
+            refused.append((c, str(err)))
+    counts = _lifted_sweep(ok, "arches over a buoy next to a clump, frictionless seabed +-3 deg")
+    print(f"  refused: {len(refused)} (a clump at the arch's lift-off that would slide, rising seabed)")
+    for c, msg in refused:
+        assert c[6] > 0.0 and "would take all the seabed tension below it" in msg, msg
+    assert len(refused) <= 0.02 * len(cases)
+    assert counts["slack, piled at the fairlead, lifted arch"] >= 30 and counts["touchdown, lifted arch"] >= 50
+    # the anchor force's derivative of the slide (H = 0 at the fairlead) against central differences
+    n = 0
+    for L, w, EA, P, cb, ha, slope, X, Z in ok:
+        line = Line(L, w, EA, P, cb, ha, slope)
+        sol = solve(line, X, Z)
+        if not sol.branch.startswith("slack, piled") or n >= 5:
+            continue
+        n += 1
+        h = 1e-4 * X
+        t = math.tan(math.radians(slope))
+        a, b = solve(line, X + h, Z), solve(line, X - h, Z)
+        fd = [(a.H_A - b.H_A) / (2 * h), (a.V_A - b.V_A) / (2 * h)]
+        assert abs(sol.dA[0][0] - fd[0]) <= 1e-5 * abs(fd[0]) and abs(sol.dA[1][0] - fd[1]) <= 1e-5 * abs(fd[0])
+        a, b = solve(line, X, Z + h), solve(line, X, Z - h)     # the hang alone changes
+        assert a.H_A == pytest.approx(b.H_A, rel=1e-12) and sol.dA[0][1] == 0.0
+        assert sol.K[1][1] > 0.0 and sol.K[1][0] == pytest.approx(-t * sol.K[1][1])
+    assert n == 5
+
+
+def test_tent_over_the_pile_on_a_frictionless_rising_seabed():
+    """Frictionless seabed rising 2.44 deg toward the fairlead: below the touchdown the tension
+    falls to zero before the buoy; the rest slides down to the anchor and piles there, the buoy
+    stands over the pile as a vertical tent (both legs into the pile, zero anchor force). Closure
+    by the test's walk; continuous into the arch that forms as the fairlead moves out."""
+    from symmoor.catenary_scalar import Line, solve
+    case = ([389.14983428839184, 133.73697274744606, 1318.2811447872875],
+            [2893.273943107053, 2900.742621202469, 2438.9005101645657], [1470857250.651926] * 3,
+            [344078.41972930555, -304682.2827451202], 0.0, 0.0, 2.4418118091650376,
+            1108.426713649712, 203.81520219465506)
+    L, w, EA, P, cb, ha, slope, X, Z = case
+    r = solve_line(_items(L, w, EA, P), X, Z, cb, seabed_slope_deg=slope, n_points=2)
+    assert r.branch == "touchdown, lifted tent" and r.H_anchor == 0.0 and r.V_anchor == 0.0
+    dX, dZ, HA, VA, g = _closure_lifted(case, r)
+    assert math.hypot(dX, dZ) < 1e-9 * sum(L) and abs(g - r.grounded_length) < 1e-9 * sum(L)
+    line = Line(L, w, EA, P, cb, ha, slope)
+    kinds = [p[0] for p in solve(line, X, Z).pieces]
+    i = kinds.index("vert")
+    assert "pile" in kinds[:i] and "pile" in kinds[i + 2:i + 4]       # piled on both sides
+    t = math.tan(math.radians(slope))
+    hB = Z - X * t
+    prev, seen = None, set()
+    for Xi in np.linspace(X, 1.2 * X, 121):                             # into the arch
+        s = solve(line, Xi, hB + Xi * t)
+        seen.add(s.branch)
+        if prev is not None:
+            k = max(abs(v) for row in prev.K + s.K for v in row) * math.hypot(1.0, t)
+            assert math.hypot(s.H - prev.H, s.V - prev.V) <= 2.0 * k * (0.2 * X / 120) + 1e-6 * s.H
+        prev = s
+    assert seen == {"touchdown, lifted tent", "touchdown, lifted arch"}
+
+
+def test_slide_with_an_arch():
+    """Chain 400 m / buoy 50 kN / chain 400 m (w 1000 N/m) on a frictionless seabed falling 3 deg
+    toward the fairlead, 100 m below it, span 600 m: the slack line slides to the foot of the
+    fairlead's hang and piles there; the buoy, in the taut part, lifts an arch (refused before as
+    "lies in the part of the line that slides"). Checked by the test's own walk and a closed form
+    of the fairlead: H = 0, V = w * (hang length), the hang as long as the fairlead is high (plus
+    its stretch)."""
+    L, w, EA, P = [400.0, 400.0], [1000.0, 1000.0], [1e9, 1e9], [-50e3]
+    X, slope = 600.0, -3.0
+    Z = 100.0 + X * math.tan(math.radians(slope))
+    r = solve_line(_items(L, w, EA, P), X, Z, 0.0, seabed_slope_deg=slope, n_points=2)
+    assert r.branch == "slack, piled at the fairlead, lifted arch"
+    assert r.H_fairlead == 0.0
+    lh = r.V_fairlead / 1000.0                       # the hang: h = l + w l^2 / (2 EA)
+    assert lh + 1000.0 * lh * lh / 2e9 == pytest.approx(100.0, rel=1e-12)
+    case = (L, w, EA, P, 0.0, 0.0, slope, X, Z)
+    dX, dZ, HA, VA, g = _closure_lifted(case, r)
+    T = r.V_fairlead + 1000.0 * 800.0
+    assert math.hypot(dX, dZ) < 1e-9 * 800.0 and math.hypot(HA - r.H_anchor, VA - r.V_anchor) < 1e-9 * T
+    assert abs(g - r.grounded_length) < 1e-9 * 800.0
+    assert r.H_anchor > 0.0 and r.V_anchor < 0.0          # the taut part pulls along the slope
+    # continuous into the touchdown (H > 0) as the pile runs out, fairlead and anchor forces
+    t = math.tan(math.radians(slope))
+    prev, seen = None, set()
+    for Xi in np.linspace(640.0, 700.0, 241):
+        s = solve_line(_items(L, w, EA, P), Xi, 100.0 + Xi * t, 0.0, seabed_slope_deg=slope, n_points=2)
+        seen.add(s.branch)
+        if prev is not None:
+            k = np.abs(np.concatenate([prev.stiffness, s.stiffness])).max() * 2.0 + 2e3
+            assert math.hypot(s.H_fairlead - prev.H_fairlead, s.V_fairlead - prev.V_fairlead) <= k * 0.25
+            assert math.hypot(s.H_anchor - prev.H_anchor, s.V_anchor - prev.V_anchor) <= k * 0.25
+        prev = s
+    assert seen == {"slack, piled at the fairlead, lifted arch", "touchdown, lifted arch"}
+
+
+@pytest.mark.studies
+def test_random_sweep_clump_buoy_wide():
+    """Heavier: 1600 clump/buoy lines on seabeds within +-5 deg, cb 0, 0.1, 0.3, 1, 1.5, 2 (seeds
+    30-33): zero failures, closure by the test's walk (docs/catenary.md quotes the counts)."""
+    counts = collections.Counter()
+    FOLDS.clear()
+    for seed in range(30, 34):
+        cases = _clump_lift_cases(np.random.default_rng(seed), 400, slope_deg=5.0,
+                                  cbs=(0.0, 0.1, 0.3, 1.0, 1.5, 2.0))
+        counts += _lifted_sweep(cases, f"clump/buoy lines, +-5 deg, seed {seed}")
+    print(f"total {sum(counts.values())}, the fold: {len(FOLDS)}")
+    assert sum(counts.values()) == 1600
