@@ -75,6 +75,10 @@ def _contacts(case):
     L, w, EA, P, ha, X, Z = case
     sol = solve(Line(L, w, [EA] * 3, P, 0.0, ha, 0.0), X, Z)
     assert sol.pieces[0] != "reversed"        # solved from the anchor (the clump's side)
+    return _contact_arcs(sol)
+
+
+def _contact_arcs(sol):
     s, out, rest = 0.0, [], None
     for p in sol.pieces:
         if p[0] in ("susp", "bed"):
@@ -316,16 +320,7 @@ def test_arch_ending_at_a_clump():
     T = math.hypot(sol.H, sol.V)
     assert abs(sol.H - o["H_fairlead"]) <= 1e-4 * T and abs(sol.V - o["V_fairlead"]) <= 1e-4 * T
     assert abs(sol.H_A - o["H_anchor"]) <= 1e-4 * T and sol.V_A == 0.0      # lying at the anchor
-    s, mine, rest = 0.0, [], None
-    for p in sol.pieces:
-        if p[0] in ("susp", "bed"):
-            if p[0] == "bed":
-                mine.append([s, s + p[2]])
-            s += p[2]
-        elif p[0] == "clump":
-            mine.append([s, s])
-            rest = p[2]
-    mine = [mine[0], [mine[1][0], mine[2][1]]]               # the clump joins the stretch beyond
+    mine, rest = _contact_arcs(sol)                           # the clump joins the stretch beyond
     theirs = _oracle_runs(o)
     h = sum(L) / 800
     assert len(theirs) == 2 and all(abs(a - b) <= 2 * h for u, v in zip(mine, theirs) for a, b in zip(u, v)), \
