@@ -35,16 +35,33 @@ from .tables import LineTables, build_tables
 __all__ = ["spar_model", "SparParts", "build_parts", "mean_equilibrium", "pose_of", "rope_parameters",
            "mean_load_parameters", "spar_equilibrium", "dual_mean_tensions", "mooring_model",
            "line_blocks", "generalised_force", "FORCE_NAMES",
-           "FORCING_MARGIN", "CHUNK_SPAN"]
+           "FORCING_MARGIN", "CHUNK_SPAN", "CHUNK_SPAN_INTERPRETED", "chunk_span", "chunk_steps"]
 
 #: names of the generalised force components [N, N m], in pose order
 FORCE_NAMES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 #: the environment tables run this long past the end of a run [s]: IDAS may step past its
 #: last output time and interpolate back
 FORCING_MARGIN = 10.0
-#: time span of one integrator call [s]; the graph holds a forcing window of this span plus
-#: FORCING_MARGIN, so that its parameter vector does not grow with the run's duration
+#: time span of one integrator call [s] of a compiled (JIT) model; the graph holds a forcing
+#: window of this span plus FORCING_MARGIN, so that its parameter vector does not grow with the
+#: run's duration. Each call restarts IDAS: long chunks restart it less often
 CHUNK_SPAN = 400.0
+#: the same for an interpreted model, whose cost per call grows with the parameter count
+#: (the window): 50 s
+CHUNK_SPAN_INTERPRETED = 50.0
+
+
+def chunk_span(jit: bool) -> float:
+    """Integrator call span [s] for a compiled (``jit``) or an interpreted model."""
+    return CHUNK_SPAN if jit else CHUNK_SPAN_INTERPRETED
+
+
+def chunk_steps(parts: SparParts, dt_out: float) -> int:
+    """Output intervals per integrator call for ``parts``' forcing window (its span less
+    FORCING_MARGIN; :data:`CHUNK_SPAN` without a window)."""
+    w = parts.forcing.window
+    span = CHUNK_SPAN if w is None else w - FORCING_MARGIN
+    return max(1, int(round(span / dt_out)))
 
 
 @dataclass(frozen=True)

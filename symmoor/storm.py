@@ -31,8 +31,8 @@ from .kinematics import DOFS
 from .linear import OperatingPoint
 from .linestats import (force_surge, governing_line, is_paper_case, line_statistics, motion_statistics,
                         peaks_after_break)
-from .model import (CHUNK_SPAN, SparParts, build_parts, dual_mean_tensions, mean_equilibrium, pose_of,
-                    rope_parameters, spar_equilibrium, spar_model)
+from .model import (FORCING_MARGIN, SparParts, build_parts, chunk_span, chunk_steps, dual_mean_tensions,
+                    mean_equilibrium, pose_of, rope_parameters, spar_equilibrium, spar_model)
 from .plots.storm import storm_figures
 from .report import write_report
 from .results import atomic_folder, statistics, write_csv, write_json
@@ -115,7 +115,8 @@ class StormModel:
         check_settings(settings, len(case.mooring.lines))
         case.check_models(settings.models, "the models")
         tic = _t.perf_counter()
-        parts = build_parts(case, settings.duration)
+        parts = build_parts(case, settings.duration,
+                            window=chunk_span(settings.jit) + FORCING_MARGIN)
         dae = spar_model(case, "general", parts=parts)
         creep = spar_model(case, "creep", parts=parts) if "creep" in settings.models else None
         opts = _jit_options() if settings.jit else {}
@@ -145,7 +146,7 @@ class StormModel:
                 switches.append(Switch(b.time, {f"line{b.line}.intact": 0.0}))
         out = {"t": t, "p": p, "switches": switches, "rtol": s.rtol, "atol": s.atol,
                "options": {"max_num_steps": MAX_STEPS, **self.options},
-               "chunk_steps": max(1, int(round(CHUNK_SPAN / s.dt_out))),
+               "chunk_steps": chunk_steps(self.parts, s.dt_out),
                "windows": windows or self.parts.forcing.windows(seed)}
         if x0 is not None:
             out["x0"] = dict(x0)
@@ -584,16 +585,16 @@ def time_domain_std(case, rope_model: str = "sls", *, duration: float = 10800.0,
     """Standard deviations of ``outputs`` after ``transient`` [s] of an IDAS storm run.
 
     The run starts at the mean-load equilibrium (rope states relaxed there) with the case's
-    seed, windowed forcing tables and chunks of 25 s. Returns ``{output: std}`` plus
+    seed, windowed forcing tables and chunks of 400 s (50 s interpreted). Returns ``{output: std}`` plus
     ``mean:<output>`` entries and ``wall_s``.
     """
-    parts = build_parts(case, duration)
+    parts = build_parts(case, duration, window=chunk_span(jit) + FORCING_MARGIN)
     dae = spar_model(case, rope_model, parts=parts)
     op = spar_equilibrium(dae, parts)
     t = np.arange(0.0, duration + 0.5 * dt_out, dt_out)
     opts = _jit_options("-O0") if jit else {}
     res = simulate(dae, t, x0=op.x, rtol=rtol, atol=atol, options=opts,
-                   windows=parts.forcing.windows(), chunk_steps=int(round(CHUNK_SPAN / dt_out)))
+                   windows=parts.forcing.windows(), chunk_steps=chunk_steps(parts, dt_out))
     keep = res.t >= transient
     out: dict = {"wall_s": res.wall_s}
     for o in outputs:

@@ -116,6 +116,18 @@ def test_line_break_keeps_other_lines_memory(case, parts):
     assert np.max(np.abs(broken["hull.surge"] - intact["hull.surge"])) > 0.1
 
 
+def test_chunk_span_follows_the_jit_setting(case):
+    # compiled: 400 s integrator calls (few IDAS restarts; the compiled model's cost does not
+    # grow with the window's parameters); interpreted: 50 s (its cost per call grows with them)
+    from symmoor.model import FORCING_MARGIN
+    for jit, span in ((False, 50.0), (True, 400.0)):
+        s = StormSettings(models=("sls",), seeds=(1,), duration=50.0, transient=10.0, workers=1,
+                          jit=jit)
+        sm = StormModel.build(case, s)
+        assert sm.parts.forcing.window == pytest.approx(span + FORCING_MARGIN)
+        assert sm.simulation_arguments("sls", 1)["chunk_steps"] == round(span / s.dt_out)
+
+
 def test_seeds_reproduce_bit_for_bit(case):
     s = StormSettings(models=("sls",), seeds=(2,), duration=50.0, transient=10.0, workers=1)
     sm = StormModel.build(case, s)
