@@ -446,19 +446,14 @@ class _OutputBlock:
         self.buf.set_res(0, _memory(self.res))
         self.lock = threading.Lock()
 
-    def __call__(self, X, Z, p, U, t) -> np.ndarray:
-        """Outputs ``(n, nout)`` at ``n <= size`` rows (the rest of the block repeats the last)."""
-        with self.lock:
-            self.set_parameters(p)
-            return self.evaluate(X, Z, U, t)
-
     def set_parameters(self, p) -> None:
         """Bind the parameter vector ``p`` for the following :meth:`evaluate` calls (hold
         :attr:`lock` across both)."""
         self.args[2][:] = p
 
     def evaluate(self, X, Z, U, t) -> np.ndarray:
-        """Outputs at ``n <= size`` rows with the parameters last set (hold :attr:`lock`)."""
+        """Outputs ``(n, nout)`` at ``n <= size`` rows with the parameters last set (the rest of
+        the block repeats the last row; hold :attr:`lock`)."""
         n = len(t)
         for a, v in zip(self.args[:2] + self.args[3:], (X, Z, U, np.reshape(t, (n, 1)))):
             if a.shape[0]:
