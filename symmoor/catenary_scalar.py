@@ -1305,6 +1305,20 @@ def _safe_newton(fun, x, lo, hi, ftol):
     return x
 
 
+def _bisect_falling(f, lo, hi, xtol):
+    """Root of a falling ``f`` in ``[lo, hi]`` by bisection (``f`` may jump; the root is where
+    its sign changes)."""
+    while hi - lo > xtol:
+        m = 0.5 * (lo + hi)
+        if m in (lo, hi):
+            break
+        if f(m) > 0.0:
+            lo = m
+        else:
+            hi = m
+    return 0.5 * (lo + hi)
+
+
 def _bed_stretch(T, r, l, u):
     """Integral of the tension over the first ``u`` of a seabed piece measured from its anchor
     side, the piece of length ``l`` having tension ``T`` at its fairlead side, falling by ``r``
@@ -2162,7 +2176,7 @@ def slack_tents(line, sA, sB):
         if core is None or core <= sA:
             break
         lo, hi = core, top
-        zhi = None
+        zhi = ct = None
         lo_hi = _lift_off(line, hi)
         if lo_hi is not None and (lo_hi[2] >= 0.0 or lo_hi[4] is not None):
             zhi = _vert_range(line, lo_hi[0], hi, -lo_hi[2])[0]
@@ -2191,17 +2205,66 @@ def slack_tents(line, sA, sB):
         s_lo = r[0] if r is not None and (r[2] >= 0.0 or r[4] is not None or sA == 0.0) else -1.0
         z, zmin, pcs = _vert_range(line, s_lo, s, -r[2]) if s_lo >= sA else (math.inf, 0.0, [])
         if s_lo < sA or abs(z) > 1e-9 * line.Lt:
-            raise NotCovered("a buoy or buoyant segment of a slack line (H = 0) would lift the line "
-                                 "up to the anchor or its hang, with too little line below it to balance "
-                                 "its lift (a vertical tent from the anchor is not covered)")
+            # the legs' height jumps where the fairlead-side foot passes a clump weight (carried
+            # just above it, lying just below): the tent's fairlead-side leg ends at the clump
+            ct = _tent_at_clump(line, s, sA, core)
+            if ct is not None:
+                s_lo, s, z, zmin, pcs = ct
+        if s_lo < sA or abs(z) > 1e-9 * line.Lt:
+            if r is not None and r[2] < 0.0 and r[4] is None and sA > 0.0:
+                raise NotCovered("a buoy or buoyant segment of a slack line (H = 0) would lift the line "
+                                 "up to the anchor's hang, with too little line below it to balance "
+                                 "its lift (a tent from a raised anchor's hang is not covered)")
+            raise NotCovered("no vertical tent over the buoyant element of a slack line (H = 0) "
+                             "closes on the seabed (its legs cannot reach the same height)")
         if zmin < -1e-9 * line.Lt:
             raise NotCovered("a buoyant tent of a slack line would fold below the seabed")
-        on_anchor = r[2] < 0.0 and r[4] is None    # else a clump at the foot carries -r[2]
+        on_anchor = ct is None and r[2] < 0.0 and r[4] is None    # else a clump at the foot carries -r[2]
         out.append((s_lo, s, pcs, -r[2] if on_anchor else 0.0))      # > 0: stands on the anchor
         if on_anchor:
             break
         top = s_lo
     return out[::-1]
+
+
+def _tent_at_clump(line, s, sA, core):
+    """A slack line's tent whose fairlead-side leg ends at the clump weight at arc ``s`` (a
+    connection): the leg hangs vertically from the buoyant element down to the clump, which rests
+    on the seabed with ``P - q`` (``q`` the part the leg carries, ``0 <= q <= P``), the line lies
+    slack beyond it. Free body of the tent ``[s_lo, s]`` (H = 0): the vertical forces give
+    ``q = -N(s_lo)`` (``N`` the net weight of the arc, the clump not included), the legs reach the
+    same height: ``z(s_lo) = 0`` (the height at ``s`` climbing from the anchor-side foot ``s_lo``
+    with zero tension there, :func:`_vert_range`), one equation for ``s_lo``, bracketed between
+    the leg ending just below the lying clump (``q = 0``; or, with too little line below for that,
+    the anchor-side foot at the anchor's foot ``sA``) and the clump lifted whole (``q = P``).
+    Returns ``(s_lo, s, z, zmin, pieces)`` with a ``("clump", connection, resting weight)`` piece
+    after the tent's, or ``None`` when ``s`` is not at a clump or no such tent closes."""
+    S = _prefix(line)
+    c = min(range(1, line.n), key=lambda j: abs(S[j] - s))
+    if abs(S[c] - s) > 1e-9 * line.Lt or line.P[c - 1] <= 0.0:
+        return None
+    Sc, Pc = S[c], line.P[c - 1]
+    jb = next(i for i in range(line.n) if S[i] < core <= S[i + 1])
+    bottom = S[jb] if line.w[jb] < 0.0 else core     # the buoyant element's anchor-side end
+    s_a = _net_below(line, Sc, 0.0)                  # q = 0: the leg ending just below the clump
+    s_b = _net_below(line, Sc, -Pc)                  # q = P: the clump lifted whole
+    if s_b is None:                                  # the anchor-side leg shrinks to nothing first
+        s_b = bottom - 1e-9 * line.Lt
+    if s_a is None or s_a < sA:                      # the leg carries part of the clump even with
+        s_a = sA                                     # all the line below in the tent
+    if not s_a < s_b <= bottom:
+        return None
+
+    def z_at(s_lo):
+        return _vert_range(line, s_lo, Sc, 0.0)[0]
+    lo, hi = s_a, s_b
+    tol = 1e-10 * line.Lt                            # (at an edge the root is at a bracket end)
+    if not (z_at(lo) >= -tol and z_at(hi) <= tol):
+        return None
+    s_lo = _bisect_falling(z_at, lo, hi, 1e-15 * line.Lt)     # z falls as the anchor-side foot rises
+    z, zmin, pcs = _vert_range(line, s_lo, Sc, 0.0)
+    q = -(pcs[-1][3] + line.w[pcs[-1][1]] * pcs[-1][2])      # the leg's tension at the clump
+    return s_lo, Sc, z, zmin, pcs + [("clump", c - 1, Pc - q)]
 
 
 def slack_lying(line, sA, sB, Dfeet):

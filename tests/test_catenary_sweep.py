@@ -384,6 +384,34 @@ class _Arc:
         N = self.net(0.0, s_hi)
         return (0.0, N) if seen and N < 0.0 else None
 
+    def tent(self, core, top, t):
+        """The test's vertical tent (H = 0) over the buoyant element whose top is ``core``, its
+        fairlead-side foot below ``top``: brentq on the height of that foot above the anchor-side
+        one (net weight zero between them). Where that height jumps at a clump weight (carried
+        just above it, lying just below) the fairlead-side leg ends at the clump: brentq on the
+        anchor-side foot for equal heights, the leg carrying q = -(net weight of the tent) of the
+        clump. Returns (s_lo, s_hi, uplift on the anchor, resting part of a clump at s_hi)."""
+        from scipy.optimize import brentq
+        Lt = self.S[-1]
+
+        def height(s):
+            lo = self.lift_off(s)
+            return -1.0 if lo is None else self.suspended(0.0, -lo[1], lo[0], s, t)[1]
+        s_hi = brentq(height, core + 1e-9 * Lt, top, xtol=1e-13 * Lt)
+        lo = self.lift_off(s_hi)
+        if lo is not None and abs(height(s_hi)) <= 1e-9 * Lt:
+            return lo[0], s_hi, (-lo[1] if lo[1] < 0.0 and len(lo) == 2 else 0.0), None
+        c = min(range(1, len(self.L)), key=lambda j: abs(self.S[j] - s_hi))
+        assert abs(self.S[c] - s_hi) <= 1e-9 * Lt and self.P[c - 1] > 0.0, "a jump not at a clump"
+        Sc, Pc = self.S[c], self.P[c - 1]
+        j = next(i for i in range(len(self.L)) if self.S[i] < core <= self.S[i + 1])
+        bottom = (self.S[j] if self.w[j] < 0.0 else core) - 1e-9 * Lt
+        a = brentq(lambda s: self.net(s, Sc), 0.0, bottom, xtol=1e-14 * Lt) if self.net(0.0, Sc) > 0.0 else 0.0
+        s_lo = brentq(lambda s: self.suspended(0.0, 0.0, s, Sc, t)[1], a, bottom, xtol=1e-14 * Lt)
+        q = -self.net(s_lo, Sc)
+        assert -1e-9 * Pc <= q <= Pc * (1.0 + 1e-9), (q, Pc)
+        return s_lo, Sc, 0.0, Pc - q
+
     def suspended(self, H, V0, a, b, t):
         """(x, z) extent of the suspended arc [a, b] with horizontal tension H, V0 at a
         (H = 0: vertical, height only, signed by V)."""
@@ -458,6 +486,12 @@ def _implied_lifted(case, r, root=None, start=None):
                 if not ha:
                     break
             VV -= w[j] * L[j]
+            if j and not ha and P[j - 1] > 0.0 and VV - P[j - 1] < H * t <= VV:
+                # touchdown at a clump (anchor on the seabed): the clump rests with
+                # R = P - (V - H tan a); along the seabed T = H cos a + (V - P) sin a - cb cos a R
+                R = P[j - 1] - (VV - H * t)
+                cands.append((ln.S[j], VV, H * ca + (VV - P[j - 1]) * sa - cb * ca * R, 0.0))
+                break
             if j and ha and P[j - 1] > 0.0 and VV - P[j - 1] < H * t <= VV:
                 # down onto a clump with a kink (raised anchor): the line below would lie with
                 # the tension from the balance along the seabed; P - (V - H tan a) rests on it
@@ -527,20 +561,14 @@ def _implied_lifted(case, r, root=None, start=None):
             return X - x - D * ca, Z - z - D * sa, T * ca, T * sa, grounded
         d0, Tc = ln.bed(T, core, cur, rate)
 
-        def tent(s):                                # height of the tent's top end above its foot
-            lo = ln.lift_off(s)
-            if lo is None:
-                return -1.0
-            return ln.suspended(0.0, -lo[1], lo[0], s, t)[1]
         if Tc <= 0.0 and root is None:
-            s_hi = brentq(tent, core + 1e-9 * Lt, cur, xtol=1e-13 * Lt)
+            s_lo, s_hi, VA, _ = ln.tent(core, cur, t)
             d, T1 = ln.bed(T, s_hi, cur, rate)
         if Tc <= 0.0 and root is None and T1 <= 0.0:    # a tent in the zero-tension part (H = 0)
-            s_lo, N0, *rest = ln.lift_off(s_hi)
             D += d
             grounded += cur - s_hi
-            if N0 < 0.0 and not rest:               # standing on the anchor: lifts it by -N0
-                return X - x - D * ca, Z - z - D * sa, 0.0, -N0, grounded
+            if VA > 0.0:                            # standing on the anchor: lifts it
+                return X - x - D * ca, Z - z - D * sa, 0.0, VA, grounded
             cur, T = s_lo, 0.0
             continue
 
@@ -574,6 +602,18 @@ def _implied_lifted(case, r, root=None, start=None):
                 root = None
             else:
                 s_hi = brentq(rise, core + 1e-9 * Lt, cur, xtol=1e-14 * Lt)
+            if abs(rise(s_hi)) > 1e-9 * Lt:         # the rise jumps at a clump: the arch ends there
+                c = min(range(1, len(L)), key=lambda j: abs(ln.S[j] - s_hi))
+                assert abs(ln.S[c] - s_hi) <= 1e-9 * Lt and P[c - 1] > 0.0, "a jump not at a clump"
+                d, Ta = ln.bed(T, ln.S[c], cur, rate)           # the seabed tension above the clump
+                s_lo, Ha = _arch_at_clump(ln, c, core, Ta, sa + cb * ca, ca, t)
+                xa, za = ln.suspended(Ha, Ha * t, s_lo, ln.S[c], t)
+                D += d
+                grounded += cur - ln.S[c]
+                x += xa
+                z += za
+                cur, T, extra = s_lo, Ha / ca, 0.0
+                continue
             d, Th = ln.bed(T, s_hi, cur, rate)
             s_lo, N0, *rest = ln.lift_off(s_hi)
             # a clump at the lift-off: its resting part loads the seabed below (cb = 0 if raised)
@@ -603,6 +643,32 @@ def _implied_lifted(case, r, root=None, start=None):
         if N0 < 0.0 and not rest:                   # the arch reaches the anchor
             return X - x - D * ca, Z - z - D * sa, Ha, Ha * t - N0, grounded
         cur, T, extra = s_lo, Tlo, rest[0] if rest else 0.0
+
+
+def _arch_at_clump(ln, c, core, Ta, k, ca, t):
+    """The test's arch over the buoyant element below ``core`` ending at the clump at connection
+    ``c`` with a kink, the seabed tension ``Ta`` just above the clump: the clump rests with
+    R = P + N (N < 0 the arch's net weight), the balance along the seabed at the clump gives the
+    arch's H_a / cos a = Ta - R k (k = sin a + cb cos a: the resting part's share of the slope
+    weight and its friction), the arch leaves the seabed tangentially at s_lo where its chord
+    lies along the seabed: brentq on s_lo. Returns (s_lo, H_a)."""
+    from scipy.optimize import brentq
+    Lt = ln.S[-1]
+    Sc, Pc = ln.S[c], ln.P[c - 1]
+    j = next(i for i in range(len(ln.L)) if ln.S[i] < core <= ln.S[i + 1])
+    bottom = (ln.S[j] if ln.w[j] < 0.0 else core) - 1e-9 * Lt
+
+    def rise(s):
+        Ha = ca * (Ta - (Pc + ln.net(s, Sc)) * k)
+        xa, za = ln.suspended(Ha, Ha * t, s, Sc, t)
+        return za - t * xa
+    a = brentq(lambda s: ln.net(s, Sc), 0.0, bottom, xtol=1e-14 * Lt)          # R = P
+    b = brentq(lambda s: ln.net(s, Sc) + Pc, a, bottom, xtol=1e-14 * Lt) \
+        if ln.net(bottom, Sc) + Pc < 0.0 else bottom                             # R = 0
+    s_lo = brentq(rise, a, b, xtol=1e-14 * Lt)
+    Ha = ca * (Ta - (Pc + ln.net(s_lo, Sc)) * k)
+    assert Ha > 0.0 and 0.0 <= Pc + ln.net(s_lo, Sc) <= Pc
+    return s_lo, Ha
 
 
 FOLDS: list = []          # cases closed through the fold's arches (_closure_lifted)
@@ -663,6 +729,33 @@ def _closure_lifted(case, r):
     return out
 
 
+def _slack_tents(case, r):
+    """A slack line (H = 0, anchor on the seabed) with tents: the test's vertical hang from the
+    fairlead to its foot, then each tent below it by :meth:`_Arc.tent`: the lying length
+    (between the feet, tents excluded) and the uplift on the anchor."""
+    L, w, EA, P, cb, ha, slope, X, Z = case
+    t = math.tan(math.radians(slope))
+    ln = _Arc(L, w, EA, P)
+    V, cur = r.V_fairlead, None
+    for j in range(len(L) - 1, -1, -1):
+        if w[j] > 0.0 and V <= w[j] * L[j]:
+            cur = ln.S[j] + L[j] - V / w[j]
+            break
+        V -= w[j] * L[j]
+        if V <= P[j - 1]:                           # a clump resting at the foot
+            cur = ln.S[j]
+            break
+        V -= P[j - 1]
+    lying, VA = cur, 0.0
+    while (core := ln.buoyant_top(cur)) is not None:
+        s_lo, s_hi, VA, _ = ln.tent(core, cur, t)
+        lying -= s_hi - s_lo
+        if VA > 0.0:
+            break
+        cur = s_lo
+    return lying, VA
+
+
 def _lifted_sweep(cases, title):
     """Solve every case; closure by the test's own walk. Returns the branch counts (asserts zero
     failures and the closure)."""
@@ -685,6 +778,9 @@ def _lifted_sweep(cases, title):
             worstG = max(worstG, abs(g - r.grounded_length) / Lt)
         else:
             dX, dZ, HA, VA = _implied(case, r)
+        if r.branch.startswith("slack") and "tent" in r.branch and not ha:
+            g, VA = _slack_tents(case, r)
+            worstG = max(worstG, abs(g - r.grounded_length) / Lt)
         worst = max(worst, math.hypot(dX, dZ) / Lt)
         worstA = max(worstA, math.hypot(HA - r.H_anchor, VA - r.V_anchor) / T)
         assert np.all(np.isfinite(r.stiffness))
@@ -770,6 +866,25 @@ def _clump_lift_cases(rng, n, slope_deg=0.0, cbs=(0.0, 0.3, 1.0)):
         Z = hB - ha + X * math.tan(math.radians(slope))
         out.append((L, w, EA, P, cb, ha, slope, X, Z))
     return out
+
+
+def _buoy_clump_cases(rng, n):
+    """The lines of :func:`_clump_lift_cases` with the buoy and the clump swapped: chain / buoy /
+    chain / clump / chain, anchor on a flat seabed, cb 0, 0.3 or 1, spans 60-100 % of the reach.
+    A slack line's tent over the buoy may end at the clump (its fairlead-side leg carrying part of
+    it), as may an arch."""
+    return [(L, w, EA, P[::-1], cb, ha, slope, X, Z)
+            for L, w, EA, P, cb, ha, slope, X, Z in _clump_lift_cases(rng, n)]
+
+
+def test_random_sweep_buoy_before_a_clump_frictionless():
+    """The frictionless lines of the 400-line buoy-before-clump sample (seed 5): zero refusals (of
+    these 133, 62 were refused before: the slack line's tent ending at the clump, and arches
+    ending there), closure by the test's own walk: slack tents by its own brentq for the feet (at
+    the clump: for equal legs), arches ending at the clump by its own brentq on the lift-off."""
+    cases = [c for c in _buoy_clump_cases(np.random.default_rng(5), 400) if c[4] == 0.0]
+    counts = _lifted_sweep(cases, "buoy before a clump, frictionless")
+    assert len(cases) >= 120 and counts["slack, lifted tent"] >= 40 and counts["touchdown, lifted arch"] >= 40
 
 
 def _raised_clump_buoy_cases(rng, n):
@@ -982,3 +1097,33 @@ def test_random_sweep_clump_buoy_wide():
         counts += _lifted_sweep(cases, f"clump/buoy lines, +-5 deg, seed {seed}")
     print(f"total {sum(counts.values())}, the fold: {len(FOLDS)}")
     assert sum(counts.values()) == 1600
+
+
+REFUSAL_REASONS = {
+    "arch ending at the clump, not covered": "would end at the clump weight at connection",
+    "fold between the friction-held tent and the arch at the clump": "lies between a friction-held vertical tent",
+}
+
+
+@pytest.mark.studies
+def test_random_sweep_buoy_before_a_clump():
+    """All 400 lines chain / buoy / chain / clump / chain (seed 5; cb 0, 0.3, 1): the solved ones
+    close by the test's walk; the refusals are counted by reason (docs/catenary.md quotes the
+    counts). Before the tent ending at a clump was covered 106 were refused."""
+    ok, refused = [], collections.Counter()
+    for c in _buoy_clump_cases(np.random.default_rng(5), 400):
+        L, w, EA, P, cb, ha, slope, X, Z = c
+        try:
+            solve_line(_items(L, w, EA, P), X, Z, cb, anchor_height=ha, seabed_slope_deg=slope, n_points=2)
+            ok.append(c)
+        except CatenaryError as err:
+            why = next((k for k, v in REFUSAL_REASONS.items() if v in str(err)), None)
+            assert why is not None, str(err)
+            assert cb > 0.0, str(err)              # every frictionless line solves
+            refused[why] += 1
+    counts = _lifted_sweep(ok, "buoy before a clump, cb 0, 0.3, 1")
+    print(f"  refused: {sum(refused.values())}")
+    for k, v in refused.most_common():
+        print(f"    {k:64s} {v}")
+    assert sum(counts.values()) + sum(refused.values()) == 400
+    assert sum(refused.values()) <= 15
