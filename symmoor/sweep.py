@@ -588,6 +588,21 @@ def _warm(job: Job) -> None:
         pass                        # a failing compiler shows again, and is handled, in the run
 
 
+#: Dask settings of the LocalCluster ``--scheduler local`` starts (not of a cluster given by its
+#: address, which keeps its own). Each stops periodic work that only costs CPU next to a sweep's
+#: runs, which keep every worker busy with equal, independent jobs: the statistical profiler
+#: (sampling each worker every 10 ms), the event-loop tick watchdog (every 20 ms in every
+#: process), the system monitor (every 0.5 s) and work stealing (every 0.1 s; the scheduler's
+#: queue already hands each job to the first free worker). Measured idle, a 2-worker cluster
+#: used about 10 % of one core with Dask's defaults and about 2 % with these (docs/sweep.md).
+LOCAL_CLUSTER_CONFIG = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "10s",
+    "distributed.scheduler.work-stealing": False,
+}
+
+
 def dask_executor(scheduler: str = "local", workers: int | None = None):
     """``(executor, close)`` on Dask: ``"local"`` starts a ``LocalCluster`` of ``workers``
     single-threaded worker processes; any other text is a scheduler address
@@ -602,11 +617,10 @@ def dask_executor(scheduler: str = "local", workers: int | None = None):
             logging.getLogger(name).setLevel(logging.WARNING)
     if scheduler == "local":
         # one single-threaded process per core; memory_limit=0: no spilling to disk, pausing
-        # or restarting of a worker by memory use (a run holds ~100-200 MiB); no statistical
-        # profiler thread sampling the worker every 10 ms
+        # or restarting of a worker by memory use (a run holds ~100-200 MiB)
         import dask
         one = {k: "1" for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")}
-        with dask.config.set({"distributed.worker.profile.enabled": False}):
+        with dask.config.set(LOCAL_CLUSTER_CONFIG):
             cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
                                    processes=True, dashboard_address=":0", memory_limit=0, env=one)
         client = Client(cluster)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import os
 from concurrent.futures import Executor, Future
 from dataclasses import replace
 
@@ -156,15 +157,25 @@ def test_cli_pool_and_dask_local_cluster_give_identical_rows(tmp_path, capsys):
     assert "--resume" in capsys.readouterr().err
     assert (out / "runs.csv").read_text() == before
 
-    from symmoor.sweep import dask_executor
+    from symmoor.sweep import LOCAL_CLUSTER_CONFIG, dask_executor
 
     jobs = load_sweep(sweep).jobs
     ex, close = dask_executor("local", 2)
     try:
         run_sweep(jobs, ex, out=tmp_path / "dask")
+        # the LocalCluster's settings reach the worker processes (set in the parent, a worker
+        # would otherwise run Dask's defaults: profiler, 20 ms tick, work stealing)
+        seen = ex.submit(_worker_config, sorted(LOCAL_CLUSTER_CONFIG)).result()
     finally:
         close()
     assert _strip_wall(_rows(tmp_path / "dask" / "runs.csv")) == _strip_wall(rows)
+    assert seen["pid"] != os.getpid()
+    assert {k: seen[k] for k in LOCAL_CLUSTER_CONFIG} == LOCAL_CLUSTER_CONFIG
+
+
+def _worker_config(keys):
+    import dask
+    return {"pid": os.getpid(), **{k: dask.config.get(k) for k in keys}}
 
 
 def test_failed_job_is_recorded_and_the_sweep_goes_on(tmp_path):
