@@ -1815,7 +1815,11 @@ def _solve_arch_at_clump(line, err, core, T0, gT0, s_top, g_top, flags, want):
     s_b = _net_below(line, Sc, -Pc)                  # R = 0: ... just above it (if it exists)
     if s_b is None:                                  # lift-off just below the buoyant element
         s_b = bottom - 1e-9 * line.Lt
-    if Pc <= 0.0 or T1 <= 0.0 or s_a is None or not (s_a < s_b <= bottom):
+    if T1 <= 0.0 and Pc > 0.0 and k > 0.0:
+        # the friction of the whole clump would take all the tension above it: the arch needs
+        # R < P' + T' / k (H_a > 0); at H_a -> 0 it is the tent ending at the clump
+        s_a = _net_below(line, Sc, (T1 - 1e-9 * Pc * k) / k)
+    if Pc <= 0.0 or s_a is None or not (s_a < s_b <= bottom):
         raise err
     e = [0.0] * m + [1.0]
     z0 = [0.0] * (m + 1)
@@ -2096,7 +2100,13 @@ def _zero_tension_tail(line, T, gT, s_top, g_top, flags, want):
     hi = tents[-1][1]
     _, _, Th, _ = line._bed(T, gT, _bed_items(line, _range(line, hi, z0, s_top, g_top)), set())
     if Th > 0.0:
-        return None
+        # tension left at the tent's fairlead-side foot: an arch, unless the foot is a clump
+        # whose resting part R holds it by friction (along the seabed T <= R (sin a + cb cos a);
+        # the tent pulls it only vertically), the rest below held with zero tension
+        foot = tents[-1][2][-1] if tents[-1][2] else None
+        R = foot[2] if foot is not None and foot[0] == "clump" else 0.0
+        if not (line.held and Th <= R * (line.sa + line.cbe * line.ca)):
+            return None
     D, gD = 0.0, [0.0] * m
     blocks = []
     top, gtop = s_top, g_top
@@ -2109,6 +2119,7 @@ def _zero_tension_tail(line, T, gT, s_top, g_top, flags, want):
             blocks.append(bp[::-1])
             blocks.append(tp)
         top, gtop = a, z0
+        T, gT = 0.0, z0                  # below a tent the line lies with zero tension
     return D, gD, blocks, tents[0][3]
 
 

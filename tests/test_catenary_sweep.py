@@ -471,6 +471,7 @@ def _implied_lifted(case, r, root=None, start=None):
     H, V = r.H_fairlead, r.V_fairlead
     rate = lambda j: w[j] * (sa + cb * ca)          # noqa: E731
     extra = 0.0                     # resting part of a clump at `cur` the anchor's hang may carry
+    td_rest = None                  # (connection, resting part) of a touchdown at a clump
     if start is not None:                           # (arc, tension, x, z) where the walk starts
         cur, T, x, z = start
     elif r.branch.startswith("slack, piled at the fairlead"):
@@ -491,6 +492,7 @@ def _implied_lifted(case, r, root=None, start=None):
                 # R = P - (V - H tan a); along the seabed T = H cos a + (V - P) sin a - cb cos a R
                 R = P[j - 1] - (VV - H * t)
                 cands.append((ln.S[j], VV, H * ca + (VV - P[j - 1]) * sa - cb * ca * R, 0.0))
+                td_rest = (j, R)
                 break
             if j and ha and P[j - 1] > 0.0 and VV - P[j - 1] < H * t <= VV:
                 # down onto a clump with a kink (raised anchor): the line below would lie with
@@ -562,8 +564,10 @@ def _implied_lifted(case, r, root=None, start=None):
         d0, Tc = ln.bed(T, core, cur, rate)
 
         if Tc <= 0.0 and root is None:
-            s_lo, s_hi, VA, _ = ln.tent(core, cur, t)
+            s_lo, s_hi, VA, R = ln.tent(core, cur, t)
             d, T1 = ln.bed(T, s_hi, cur, rate)
+            if R is not None and T1 <= R * (sa + cb * ca):
+                T1 = 0.0                            # the clump at the tent's foot holds it
         if Tc <= 0.0 and root is None and T1 <= 0.0:    # a tent in the zero-tension part (H = 0)
             D += d
             grounded += cur - s_hi
@@ -600,6 +604,17 @@ def _implied_lifted(case, r, root=None, start=None):
                     raise ValueError("no such arch")
                 s_hi = brentq(rise, *brk[root], xtol=1e-14 * Lt)
                 root = None
+            elif td_rest is not None and abs(ln.S[td_rest[0]] - cur) <= 1e-12 * Lt and \
+                    rise(core + 1e-9 * Lt) * rise(cur) > 0.0:
+                # the arch ends at the fairlead's touchdown clump: R0 of it rests with no arch,
+                # the seabed tension below it with none carried T (Ta = T + R0 k above it)
+                c, R0 = td_rest
+                s_lo, Ha = _arch_at_clump(ln, c, core, T + R0 * (sa + cb * ca), sa + cb * ca, ca, t, R0)
+                xa, za = ln.suspended(Ha, Ha * t, s_lo, cur, t)
+                x += xa
+                z += za
+                cur, T, extra, td_rest = s_lo, Ha / ca, 0.0, None
+                continue
             else:
                 s_hi = brentq(rise, core + 1e-9 * Lt, cur, xtol=1e-14 * Lt)
             if abs(rise(s_hi)) > 1e-9 * Lt:         # the rise jumps at a clump: the arch ends there
@@ -645,16 +660,17 @@ def _implied_lifted(case, r, root=None, start=None):
         cur, T, extra = s_lo, Tlo, rest[0] if rest else 0.0
 
 
-def _arch_at_clump(ln, c, core, Ta, k, ca, t):
+def _arch_at_clump(ln, c, core, Ta, k, ca, t, Pc=None):
     """The test's arch over the buoyant element below ``core`` ending at the clump at connection
     ``c`` with a kink, the seabed tension ``Ta`` just above the clump: the clump rests with
     R = P + N (N < 0 the arch's net weight), the balance along the seabed at the clump gives the
     arch's H_a / cos a = Ta - R k (k = sin a + cb cos a: the resting part's share of the slope
     weight and its friction), the arch leaves the seabed tangentially at s_lo where its chord
-    lies along the seabed: brentq on s_lo. Returns (s_lo, H_a)."""
+    lies along the seabed: brentq on s_lo (``Pc``: the clump's part that rests with no arch, its
+    weight unless the fairlead's hang touches down on it). Returns (s_lo, H_a)."""
     from scipy.optimize import brentq
     Lt = ln.S[-1]
-    Sc, Pc = ln.S[c], ln.P[c - 1]
+    Sc, Pc = ln.S[c], ln.P[c - 1] if Pc is None else Pc
     j = next(i for i in range(len(ln.L)) if ln.S[i] < core <= ln.S[i + 1])
     bottom = (ln.S[j] if ln.w[j] < 0.0 else core) - 1e-9 * Lt
 
@@ -663,6 +679,8 @@ def _arch_at_clump(ln, c, core, Ta, k, ca, t):
         xa, za = ln.suspended(Ha, Ha * t, s, Sc, t)
         return za - t * xa
     a = brentq(lambda s: ln.net(s, Sc), 0.0, bottom, xtol=1e-14 * Lt)          # R = P
+    if Ta < Pc * k:                  # R = P would take all the tension above: from H_a = 0 (a tent)
+        a = brentq(lambda s: Ta - (Pc + ln.net(s, Sc)) * k, a, bottom, xtol=1e-14 * Lt)
     b = brentq(lambda s: ln.net(s, Sc) + Pc, a, bottom, xtol=1e-14 * Lt) \
         if ln.net(bottom, Sc) + Pc < 0.0 else bottom                             # R = 0
     s_lo = brentq(rise, a, b, xtol=1e-14 * Lt)
@@ -877,14 +895,19 @@ def _buoy_clump_cases(rng, n):
             for L, w, EA, P, cb, ha, slope, X, Z in _clump_lift_cases(rng, n)]
 
 
-def test_random_sweep_buoy_before_a_clump_frictionless():
-    """The frictionless lines of the 400-line buoy-before-clump sample (seed 5): zero refusals (of
-    these 133, 62 were refused before: the slack line's tent ending at the clump, and arches
-    ending there), closure by the test's own walk: slack tents by its own brentq for the feet (at
-    the clump: for equal legs), arches ending at the clump by its own brentq on the lift-off."""
-    cases = [c for c in _buoy_clump_cases(np.random.default_rng(5), 400) if c[4] == 0.0]
-    counts = _lifted_sweep(cases, "buoy before a clump, frictionless")
-    assert len(cases) >= 120 and counts["slack, lifted tent"] >= 40 and counts["touchdown, lifted arch"] >= 40
+def test_random_sweep_buoy_before_a_clump():
+    """The 400-line buoy-before-clump sample (seed 5; cb 0, 0.3, 1): zero refusals (106 were
+    refused before: 104 slack lines, or lines whose Newton met one, with the tent over the buoy
+    ending at the clump, misnamed "would lift the line up to the anchor"; 2 arches ending at the
+    clump whose clump's friction would exceed the tension above it), closure by the test's own
+    walk: slack tents by its own brentq for the feet (at the clump: for equal legs), arches ending
+    at the clump (also at the fairlead's touchdown clump) by its own brentq on the lift-off, a
+    friction-held tent at the clump held while T <= (sin a + cb cos a) R."""
+    cases = _buoy_clump_cases(np.random.default_rng(5), 400)
+    counts = _lifted_sweep(cases, "buoy before a clump")
+    assert sum(counts.values()) == 400
+    assert counts["slack, lifted tent"] >= 100 and counts["touchdown, lifted arch"] >= 100
+    assert counts["touchdown, lifted tent"] >= 30
 
 
 def _raised_clump_buoy_cases(rng, n):
@@ -1099,31 +1122,13 @@ def test_random_sweep_clump_buoy_wide():
     assert sum(counts.values()) == 1600
 
 
-REFUSAL_REASONS = {
-    "arch ending at the clump, not covered": "would end at the clump weight at connection",
-    "fold between the friction-held tent and the arch at the clump": "lies between a friction-held vertical tent",
-}
-
 
 @pytest.mark.studies
-def test_random_sweep_buoy_before_a_clump():
-    """All 400 lines chain / buoy / chain / clump / chain (seed 5; cb 0, 0.3, 1): the solved ones
-    close by the test's walk; the refusals are counted by reason (docs/catenary.md quotes the
-    counts). Before the tent ending at a clump was covered 106 were refused."""
-    ok, refused = [], collections.Counter()
-    for c in _buoy_clump_cases(np.random.default_rng(5), 400):
-        L, w, EA, P, cb, ha, slope, X, Z = c
-        try:
-            solve_line(_items(L, w, EA, P), X, Z, cb, anchor_height=ha, seabed_slope_deg=slope, n_points=2)
-            ok.append(c)
-        except CatenaryError as err:
-            why = next((k for k, v in REFUSAL_REASONS.items() if v in str(err)), None)
-            assert why is not None, str(err)
-            assert cb > 0.0, str(err)              # every frictionless line solves
-            refused[why] += 1
-    counts = _lifted_sweep(ok, "buoy before a clump, cb 0, 0.3, 1")
-    print(f"  refused: {sum(refused.values())}")
-    for k, v in refused.most_common():
-        print(f"    {k:64s} {v}")
-    assert sum(counts.values()) + sum(refused.values()) == 400
-    assert sum(refused.values()) <= 15
+def test_random_sweep_buoy_before_a_clump_more_seeds():
+    """Heavier: 1200 more such lines (seeds 6-8): zero refusals, closure by the test's walk."""
+    counts = collections.Counter()
+    for seed in (6, 7, 8):
+        counts += _lifted_sweep(_buoy_clump_cases(np.random.default_rng(seed), 400),
+                                f"buoy before a clump, seed {seed}")
+    print(f"total {sum(counts.values())}")
+    assert sum(counts.values()) == 1200

@@ -168,3 +168,56 @@ def test_tent_ending_at_a_clump_against_the_discrete_chain(case):
     assert abs(o["s"][lift] - s_lo) <= 2.0 * h, (o["s"][lift], s_lo)
     rest = o["reaction"][c] - 0.5 * w[2] * (o["s"][c + 1] - o["s"][c])    # less the half link beyond
     assert abs(rest - _rest(sol)) <= tol, (rest, _rest(sol))
+
+
+def _top_run_tension(sol):
+    """Seabed tension at the anchor-side end of the fairlead's seabed run (just above the clump)."""
+    bed = [p for p in sol.pieces if p[0] == "bed"][-1]
+    return bed[3] - bed[4] * bed[2]
+
+
+def test_friction_held_tent_at_a_clump_holds_then_arches():
+    """cb = 0.5, the same line: beyond the slack limit the friction takes the seabed tension to
+    zero before the clump, the tent (independent of the fairlead) stands in the friction-held
+    part. Further out tension reaches the clump; the clump's resting part R = P - q holds it by
+    friction as long as T <= cb R (the tent pulls the clump only vertically), then an arch with
+    H_a > 0 forms. At that boundary the seabed tension above the clump is cb (P - q) of the closed
+    form, and the forces are continuous (the stiffness has a kink there: the held run is pulled
+    taut on the tent side, the arch opens freely beyond; both one-sided values)."""
+    B, h, cb = 120e3, 100.0, 0.5
+    _, q = _closed_form(B)
+    line = _line(B, cb)
+    Xa, Xb = 828.3, 828.7
+    a, b = solve(line, Xa, h), solve(line, Xb, h)
+    assert a.branch == "touchdown, lifted tent" and b.branch == "touchdown, lifted arch"
+    assert 0.0 < _top_run_tension(a) < cb * (C - q)         # held by the clump with tension
+    assert _rest(a) == pytest.approx(C - q, rel=1e-9)
+    for _ in range(24):                     # to 2e-8 m (Newton needs ~20 iterations at the kink)
+        m = 0.5 * (Xa + Xb)
+        if solve(line, m, h).branch == a.branch:
+            Xa = m
+        else:
+            Xb = m
+    a, b = solve(line, Xa, h), solve(line, Xb, h)
+    assert _top_run_tension(a) == pytest.approx(cb * (C - q), rel=1e-6)
+    fa, fb = np.array([a.H, a.V, a.H_A, a.V_A]), np.array([b.H, b.V, b.H_A, b.V_A])
+    assert abs(fa - fb).max() <= 1e-6 * abs(fa).max(), (fa, fb)
+    assert _rest(b) == pytest.approx(C - q, rel=1e-6)         # the arch starts as the tent
+    assert a.K[0][0] > 50.0 * b.K[0][0] > 0.0                 # the kink
+
+
+@pytest.mark.parametrize("X", [828.4, 829.5], ids=["held tent", "arch, friction of the clump > T"])
+def test_friction_held_tent_at_a_clump_stiffness(X):
+    """Stiffness against central differences: the tent held by the clump (the seabed run above
+    it stretches with the fairlead) and the arch ending at the clump where the friction of the
+    whole clump would exceed the tension above it (the arch's lift-off bracket from H_a = 0)."""
+    line = _line(120e3, 0.5)
+    h = 100.0
+    r = solve(line, X, h)
+    d = 1e-5
+    fd = np.empty((2, 2))
+    for j, (dx, dz) in enumerate([(d, 0.0), (0.0, d)]):
+        p, m = solve(line, X + dx, h + dz), solve(line, X - dx, h - dz)
+        assert p.branch == m.branch == r.branch
+        fd[:, j] = [(p.H - m.H) / (2 * d), (p.V - m.V) / (2 * d)]
+    assert np.allclose(r.K, fd, rtol=1e-5, atol=1e-5 * np.abs(fd).max()), (r.K, fd)
