@@ -1122,13 +1122,51 @@ def test_random_sweep_clump_buoy_wide():
     assert sum(counts.values()) == 1600
 
 
+def _buoy_clump_sloped(rng, n, cbs):
+    return [(L, w, EA, P[::-1], cb, ha, slope, X, Z) for L, w, EA, P, cb, ha, slope, X, Z in
+            _clump_lift_cases(rng, n, slope_deg=3.0, cbs=cbs)]
+
 
 @pytest.mark.studies
 def test_random_sweep_buoy_before_a_clump_more_seeds():
-    """Heavier: 1200 more such lines (seeds 6-8): zero refusals, closure by the test's walk."""
+    """Heavier: 1200 more flat such lines (seeds 6-8) and 360 on seabeds sloping +-3 deg with
+    friction that holds them (cb 0.3, 1, 1.5; seed 20261218): zero refusals, closure by the
+    test's walk."""
     counts = collections.Counter()
     for seed in (6, 7, 8):
         counts += _lifted_sweep(_buoy_clump_cases(np.random.default_rng(seed), 400),
                                 f"buoy before a clump, seed {seed}")
+    counts += _lifted_sweep(_buoy_clump_sloped(np.random.default_rng(20261218), 360, (0.3, 1.0, 1.5)),
+                            "buoy before a clump, seabed +-3 deg, cb 0.3, 1, 1.5")
     print(f"total {sum(counts.values())}")
-    assert sum(counts.values()) == 1200
+    assert sum(counts.values()) == 1560
+
+
+# refusals met in the buoy-before-clump lines, by reason (docs/catenary.md, "What is refused")
+REFUSAL_REASONS = {
+    "a clump at the end of an arch on a frictionless slope (not covered)": "would end at the clump weight at connection",
+}
+
+
+@pytest.mark.studies
+def test_random_sweep_buoy_before_a_clump_frictionless_slopes():
+    """240 such lines on frictionless seabeds sloping +-3 deg (seed 20261219; the zero-tension
+    part slides): the solved ones close by the test's walk; the refusals are counted by reason
+    (docs/catenary.md quotes the counts)."""
+    ok, refused = [], collections.Counter()
+    for c in _buoy_clump_sloped(np.random.default_rng(20261219), 240, (0.0,)):
+        L, w, EA, P, cb, ha, slope, X, Z = c
+        try:
+            solve_line(_items(L, w, EA, P), X, Z, cb, anchor_height=ha, seabed_slope_deg=slope, n_points=2)
+            ok.append(c)
+        except CatenaryError as err:
+            why = next((k for k, v in REFUSAL_REASONS.items() if v in str(err)), None)
+            assert why is not None, str(err)
+            assert slope > 0.0, str(err)                 # seabed rising toward the fairlead
+            refused[why] += 1
+    counts = _lifted_sweep(ok, "buoy before a clump, frictionless +-3 deg")
+    print(f"  refused: {sum(refused.values())}")
+    for k, v in refused.most_common():
+        print(f"    {k:64s} {v}")
+    assert sum(counts.values()) + sum(refused.values()) == 240
+    assert sum(refused.values()) <= 0.02 * 240
