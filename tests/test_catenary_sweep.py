@@ -1144,7 +1144,8 @@ def test_random_sweep_buoy_before_a_clump_more_seeds():
 
 # refusals met in the buoy-before-clump lines, by reason (docs/catenary.md, "What is refused")
 REFUSAL_REASONS = {
-    "a clump at the end of an arch on a frictionless slope (not covered)": "would end at the clump weight at connection",
+    "a clump at the end of an arch on a frictionless slope (not covered)":
+        "would end at the clump weight at connection",
 }
 
 
