@@ -2101,11 +2101,14 @@ def _zero_tension_tail(line, T, gT, s_top, g_top, flags, want):
     _, _, Th, _ = line._bed(T, gT, _bed_items(line, _range(line, hi, z0, s_top, g_top)), set())
     if Th > 0.0:
         # tension left at the tent's fairlead-side foot: an arch, unless the foot is a clump
-        # whose resting part R holds it by friction (along the seabed T <= R (sin a + cb cos a);
-        # the tent pulls it only vertically), the rest below held with zero tension
+        # whose resting part R holds it (along the seabed T <= R (sin a + cb cos a); the tent
+        # pulls it only vertically): by friction where the seabed holds the line, the rest below
+        # held with zero tension; on a seabed rising toward the fairlead that does not hold it,
+        # in the pile at the anchor (the tent stands over the pile), pressed into it by the rest
+        # of its slope weight
         foot = tents[-1][2][-1] if tents[-1][2] else None
         R = foot[2] if foot is not None and foot[0] == "clump" else 0.0
-        if not (line.held and Th <= R * (line.sa + line.cbe * line.ca)):
+        if not Th <= R * (line.sa + line.cbe * line.ca):
             return None
     D, gD = 0.0, [0.0] * m
     blocks = []

@@ -1170,4 +1170,4 @@ def test_random_sweep_buoy_before_a_clump_frictionless_slopes():
     for k, v in refused.most_common():
         print(f"    {k:64s} {v}")
     assert sum(counts.values()) + sum(refused.values()) == 240
-    assert sum(refused.values()) <= 0.02 * 240
+    assert sum(refused.values()) == 0           # 1 before the pile at the anchor held the clump

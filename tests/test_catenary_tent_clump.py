@@ -221,3 +221,46 @@ def test_friction_held_tent_at_a_clump_stiffness(X):
         assert p.branch == m.branch == r.branch
         fd[:, j] = [(p.H - m.H) / (2 * d), (p.V - m.V) / (2 * d)]
     assert np.allclose(r.K, fd, rtol=1e-5, atol=1e-5 * np.abs(fd).max()), (r.K, fd)
+
+
+# frictionless seabed rising 2.75 deg toward the fairlead (tests/test_catenary_sweep.py, the
+# frictionless sloped buoy-before-clump sample, seed 20261219, line 188), fairlead 273.6 m up
+PILE = ([460.4741391735066, 100.23063700000653, 1433.5468386476093],
+        [1870.1114099862066, 2057.0930094946543, 1346.3360839087474], 618408958.2011957,
+        [-707627.2872703593, 1047054.9515423286], 2.7499201591660842, 1250.5230675339435, 333.6905335232729)
+
+
+def test_tent_over_the_pile_held_by_its_clump():
+    """Frictionless rising seabed: the zero-tension part slides to the anchor and piles there, the
+    tent over the buoy stands over the pile with its fairlead-side leg ending at the clump, in the
+    pile. As the fairlead moves out the seabed run's tension reaches the clump; the pile at the
+    anchor holds the clump while that tension is below its resting part's slope weight R sin a
+    (refused before over about 18 m of span: "not covered: the arch ... would end at the clump"),
+    then an arch forms. Forces continuous at both boundaries; at the second the tension at the
+    clump is R sin a."""
+    L, w, EA_, P, slope, X0, Z0 = PILE
+    line = Line(L, w, [EA_] * 3, P, 0.0, 0.0, slope)
+
+    def at(X):
+        return solve(line, X, Z0 + (X - X0) * line.t)
+    seen = []
+    for Xa, Xb in ((1236.0, 1239.0), (1252.0, 1255.0)):
+        a, b = at(Xa), at(Xb)
+        held = lambda s: s.branch == "touchdown, lifted tent" and "pile" not in [p[0] for p in s.pieces][5:]  # noqa: E731
+        side = (held(a), a.branch)
+        assert (held(b), b.branch) != side
+        for _ in range(18):                 # to 1e-5 m
+            m = 0.5 * (Xa + Xb)
+            sm = at(m)
+            if (held(sm), sm.branch) == side:
+                Xa = m
+            else:
+                Xb = m
+        a, b = at(Xa), at(Xb)
+        fa, fb = np.array([a.H, a.V, a.H_A, a.V_A]), np.array([b.H, b.V, b.H_A, b.V_A])
+        assert abs(fa - fb).max() <= 1e-6 * abs(fa).max(), (fa, fb)     # K dX: 2.4e-8 of T
+        seen.append((a, b))
+    (_, h1), (h2, arch) = seen
+    assert held(h1) and held(h2) and arch.branch == "touchdown, lifted arch"
+    assert h1.H_A == h1.V_A == 0.0
+    assert _top_run_tension(h2) == pytest.approx(_rest(h2) * line.sa, rel=1e-5)
