@@ -153,6 +153,8 @@ class Line:
         self.arches = self.tents = 0      # lifted arches / tents of the last forward evaluation
         self.arch_clipped = False
         self.u_warm = None              # (kind, index, u / u_max) of the last U-shape inner solve
+        self.clump_pile = False         # an arch leaves the seabed at a clump slid down to the anchor's pile
+        self.slide_refusal: str | None = None   # why a line sliding toward the fairlead has no slide
 
     def reversed(self) -> Line:
         """The same line seen from the other end (anchor height 0, slope mirrored, no friction)."""
@@ -645,24 +647,36 @@ def _slack_slide(line: Line, X, hB):
     sB, VB, kvB, pB, _ = hb
     if line.lift:
         return slide_lift(line, X, sB, VB, kvB, pB)
+    ca, sa = line.ca, line.sa
+    taut = _slide_taut(line, X / ca, sB)
+    if taut is None:                    # too short: taut all along
+        return None
+    x, T, dT, pieces = taut
+    S = _prefix(line)
+    for j in range(line.n):             # piled at the foot: the arc [x, sB]
+        a, c = max(x, S[j]), min(S[j + 1], sB)
+        if c > a:
+            pieces.append(("pile", j, c - a))
+    pieces += pB
+    t = line.t
+    dA = [[dT, 0.0], [dT * t, 0.0]]
+    return Solution(0.0, VB, T * ca, T * sa, [[0.0, 0.0], [-t * kvB, kvB]], sB, "slack, piled at the fairlead",
+                    pieces, 0, dA)
+
+
+def _slide_taut(line: Line, D, top):
+    """Taut part of a line sliding toward the fairlead (friction below tan(slope)): the arc
+    ``[0, x]`` from the anchor, zero tension at ``x`` and rising toward the anchor by
+    ``w (|sin a| - cb cos a)`` per metre, whose along-slope extent is ``D``, with ``x <= top``
+    (no buoyant element in it). Returns ``(x, T_anchor, dT_anchor/dD, pieces from the anchor)``
+    or ``None`` if ``[0, top]`` taut does not reach ``D``."""
     ca, sa, cbe = line.ca, line.sa, line.cbe
-    D = X / ca
     qp = -sa - cbe * ca                 # tension rise toward the anchor per unit weight
-    s = 0.0
-    for j in range(line.n):
-        if s < sB and line.w[j] < 0.0:
-            raise NotCovered(f"buoyant segment {j + 1} lies in the part of the line that slides down the "
-                             "slope (friction below tan(slope)); an arch there is not covered")
-        if j and 0.0 < s < sB and line.P[j - 1] < 0.0:
-            raise NotCovered(f"the buoy at connection {j} lies in the part of the line that slides down "
-                             "the slope (friction below tan(slope)); an arch there is not covered")
-        s += line.L[j]
-    # the taut part is the anchor's side of the line, the arc [0, x] (zero tension at x, the pile
-    # above it up to the foot): with x = S_k + u inside segment k its tension is q_k u + b below
+    # with x = S_k + u inside segment k its tension is q_k u + b below
     # segment k's part and its along-slope extent e0 + e1 u + e2 u^2
     s = 0.0
     for k in range(line.n):
-        lk = min(line.L[k], sB - s)
+        lk = min(line.L[k], top - s)
         if lk <= 0.0:
             return None
         qk = line.w[k] * qp
@@ -679,7 +693,7 @@ def _slack_slide(line: Line, X, hB):
             u = -2.0 * c0 / (e1 + math.sqrt(max(e1 * e1 - 4.0 * e2 * c0, 0.0))) if c0 < 0.0 else 0.0
             break
         s += line.L[k]
-    else:                               # too short: taut all along
+    else:
         return None
     T = qk * u + b
     dT = qk / (e1 + 2.0 * e2 * u)
@@ -687,15 +701,7 @@ def _slack_slide(line: Line, X, hB):
     for j, bj in reversed(bed):
         pieces.append(("bed", j, line.L[j], qk * u + bj, -line.w[j] * qp))
     pieces.append(("bed", k, u, 0.0, -qk))
-    for j in range(k, line.n):          # piled at the foot: segment k above x and those up to the foot
-        a, c = max(s + u, sum(line.L[:j])), min(sum(line.L[:j + 1]), sB)
-        if c > a:
-            pieces.append(("pile", j, c - a))
-    pieces += pB
-    t = line.t
-    dA = [[dT, 0.0], [dT * t, 0.0]]
-    return Solution(0.0, VB, T * ca, T * sa, [[0.0, 0.0], [-t * kvB, kvB]], sB, "slack, piled at the fairlead",
-                    pieces, 0, dA)
+    return s + u, T, dT, pieces
 
 
 def _vertical_extent(line: Line, VA):
@@ -1063,6 +1069,9 @@ def _no_equilibrium(line: Line, it, X=None, Z=None):
     jump = _tent_arch_jump(line, X, Z) if X is not None else None
     if jump is not None:
         return jump
+    slide = getattr(line, "slide_refusal", None)
+    if slide is not None:
+        return f"not covered: {slide} (and no equilibrium with H > 0: {it} Newton iterations)"
     why = [f"no equilibrium found among the configurations the solver covers ({it} Newton iterations)"]
     if line.sa != 0.0 and not line.held:
         why.append(f"on this {line.slope_deg:g} deg seabed with friction {line.cbe:g} < tan(slope) a slack "
@@ -1147,6 +1156,7 @@ def solve(line: Line, X, Z, max_strain=0.25, guess=None) -> Solution:
     hB = Z + line.ha - X * line.t
     tolz = 1e-12 * (line.Lt + abs(X) + abs(Z))
     line.u_warm = None                  # each solve on its own (a reused line gives the same answer)
+    line.slide_refusal = None           # why a slack line sliding toward the fairlead has no slide
     if hB < -tolz:
         raise NotCovered(f"the fairlead is {-hB:.6g} m below the seabed")
     if line.ha > 0.0 and tolz < hB and not line.mirrored:
@@ -1857,6 +1867,8 @@ def branch_name(line, base):
         return base + ", arch from the anchor"
     if getattr(line, "clump_contact", False):      # raised anchor's hang down onto a resting clump
         return base + ", clump contact, lifted arch"
+    if getattr(line, "clump_pile", False):         # the arch leaves at a clump resting at the pile
+        return base + ", lifted arch from the clump at the pile"
     return base + (", lifted arch" if line.arches else "") + (", lifted tent" if line.tents else "")
 
 
@@ -1970,6 +1982,7 @@ def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
     r = None
     rest = None                     # (connection, resting weight) of a clump the last arch left at
     line.clump_contact = False
+    line.clump_pile = False         # an arch leaving the seabed at a clump slid down to the anchor's pile
     HA = VA = None
     while True:
         core = _first_buoyant(line, s_top)
@@ -2021,6 +2034,13 @@ def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
             r = _solve_arch_at_clump(line, err, core, T, gT, s_top, g_top, flags, want)
         if r["rest"] is not None and r["T_lo"] <= 0.0 and line.held and line.ha == 0.0:
             r["T_lo"], r["gT_lo"] = 0.0, [0.0] * m      # friction holds the rest with zero tension
+        elif r["rest"] is not None and r["T_lo"] <= 0.0 and line.ha == 0.0 and line.sa > 0.0:
+            # a seabed rising toward the fairlead that does not hold the line: the clump's resting
+            # part would slide down, so the clump has slid to the anchor with the line below it,
+            # piled there; it rests at the pile, which takes the rest of its along-slope weight
+            # (as the pile's own), and the arch leaves the seabed at it (the clump at the pile)
+            r["T_lo"], r["gT_lo"] = 0.0, [0.0] * m
+            line.clump_pile = True
         elif r["rest"] is not None and r["T_lo"] <= 0.0:
             raise NotCovered(f"the clump weight at connection {r['rest'][0] + 1}, where an arch leaves the "
                              "seabed, would take all the seabed tension below it (not covered)")
@@ -2555,16 +2575,28 @@ def slide_lift(line, X, sB, VB, kvB, pB):
     tension at ``x``, rising toward the anchor by ``w (|sin a| - cb cos a)`` per metre) marched
     from ``x`` toward the anchor, lifting an arch around each buoyant element in it
     (:func:`_bed_walk`); ``x`` is solved so the taut part with its arches reaches the foot of the
-    fairlead's hang (``X`` from the anchor); the rest up to the foot is piled there. Raises
-    :class:`NotCovered` if a buoyant element would lie in the pile."""
+    fairlead's hang (``X`` from the anchor); the rest up to the foot is piled there, and each
+    buoyant element in the pile stands over it as a vertical tent (zero tension at its feet, both
+    legs down into the pile: :func:`slack_tents`).
+
+    Where ``x`` may lie: below the anchor-side foot of every tent above it, and above the
+    fairlead-side foot of each buoyant element's tent below it (there its arch, whose tension
+    grows from 0 as ``x`` rises from that foot; at ``x`` inside a tent's legs neither holds). The
+    extent is continuous over these intervals (the arch with zero tension is the tent, whose
+    feet coincide) and grows with ``x``, so the interval is found from the extents at their ends.
+    Raises :class:`NotCovered` where no ``x`` reaches ``X``."""
     tiny = 1e-15 * (abs(line.W) + sum(abs(p) for p in line.P) + 1.0)   # the tension starts at 0+
     core = _first_buoyant(line, sB)
     S = _prefix(line)
-    pile = (f"{_buoyant_name(line, _buoyant_index(line))} would stand at the pile of a line sliding down "
-            "the slope (friction below tan(slope)): too little tension below it for an arch, and a "
-            "tent over the pile is not covered")
     if core is None:
         return None                              # the buoyant element hangs from the fairlead
+    try:
+        tents = slack_tents(line, 0.0, sB)       # (s_lo, s_hi, pieces, V on the anchor) from the anchor
+        why = "and it would be a tent over the pile only closer to the anchor"
+    except NotCovered as err:
+        tents, why = None, f"and as a tent over the pile: {err}"
+    pile = (f"{_buoyant_name(line, _buoyant_index(line))} would stand at the pile of a line sliding down "
+            f"the slope (friction below tan(slope)): too little tension below it for an arch, {why}")
 
     def ext(x, pieces=None):
         flags: set = set()
@@ -2572,11 +2604,24 @@ def slide_lift(line, X, sB, VB, kvB, pB):
         if flags:
             raise NotCovered(_flag_text(line, sorted(flags)))
         return out
-    lo, hi = core, sB
-    try:
-        if ext(hi)[0] < X:
-            return None                          # too short to slide: taut (Newton)
-    except NotCovered:
+    # intervals of x, each with the tents standing over the pile above it
+    if tents is None:
+        spans = [(core, sB, [])]
+    else:
+        feet = [0.0] + [b for _, b, _, _ in tents]
+        spans = [(feet[k], tents[k][0] if k < len(tents) else sB, tents[k:]) for k in range(len(tents) + 1)]
+        spans = [sp for sp in spans if sp[1] > sp[0]]
+    for span in spans:
+        try:
+            Xhi = ext(span[1])[0]
+        except NotCovered:
+            continue
+        if Xhi >= X:
+            lo, hi, over = span
+            break
+    else:                                        # too short to slide: taut (Newton), or no slide
+        if tents is None:                        # the reason to give if nothing else holds
+            line.slide_refusal = pile
         return None
     x = 0.5 * (lo + hi)
     for _ in range(200):
@@ -2604,11 +2649,18 @@ def slide_lift(line, X, sB, VB, kvB, pB):
         raise NotCovered(pile) from None
     if abs(Xr - X) > 1e-9 * line.Lt:
         raise NotCovered(pile)
-    name = branch_name(line, "slack, piled at the fairlead")
-    for j in range(line.n):                      # piled at the foot: the arc [x, sB]
-        a, c = max(x, S[j]), min(S[j + 1], sB)
-        if c > a:
-            pieces.append(("pile", j, c - a))
+    name = branch_name(line, "slack, piled at the fairlead") + (", tent over the pile" if over else "")
+    top = x                                      # piled at the foot: the arc [x, sB], the tents
+    for a, b, tp, _ in [*over, (sB, sB, [], 0.0)]:
+        for j in range(line.n):
+            c0, c1 = max(top, S[j]), min(S[j + 1], a)
+            if c1 > c0:
+                if line.w[j] < 0.0:
+                    raise NotCovered(f"buoyant segment {j + 1} would rest in the pile at the foot of the "
+                                     "fairlead's hang")     # pragma: no cover (tents take them)
+                pieces.append(("pile", j, c1 - c0))
+        pieces.extend(tp)
+        top = b
     pieces += pB
     t = line.t
     dXdx = J[0][0]

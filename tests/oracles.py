@@ -43,7 +43,41 @@ def static_tensions(parts, q) -> list[float]:
 DEBUG = False
 
 
-def chain_equilibrium(L, w, EA, P, anchor_height, X, Z, links=800, tol=1e-8, slope_deg=0.0):
+def _ipopt_start(l0, kk, load, ha, hB, X, ca, sa, umin, umax):
+    """Node positions (interior nodes, flattened x, z) minimising the chain's energy with IPOPT:
+    positions along and above the seabed as variables, the seabed and the wall at the anchor as
+    bounds, each link's elongation ``e >= 0`` a variable with ``|d|^2 <= (l0 + e)^2`` (a convex
+    form of the tension-only link); the interior point's barrier leaves the slack links a small
+    tension, which the Newton polish removes."""
+    import casadi
+
+    n = len(l0)
+    scale = np.abs(load).sum() * l0.sum()
+    uA, vA = ha * sa, ha * ca                          # (along, above) the seabed, from its point
+    uB, vB = X * ca + hB * sa, hB * ca - X * sa        # below the anchor
+    U, V, E = (casadi.SX.sym(k, m) for k, m in (("u", n - 1), ("v", n - 1), ("e", n)))
+    u = casadi.vertcat(uA, U, uB)
+    v = casadi.vertcat(vA, V, vB)
+    du, dv = u[1:] - u[:-1], v[1:] - v[:-1]
+    f = (0.5 * casadi.dot(kk, E * E) + casadi.dot(load, u * sa + v * ca)) / scale
+    g = (du * du + dv * dv - (l0 + E) ** 2) / (l0 * l0)
+    nlp = casadi.nlpsol("chain", "ipopt", {"x": casadi.vertcat(U, V, E), "f": f, "g": g},
+                        {"ipopt.print_level": 0, "print_time": 0, "ipopt.tol": 1e-12,
+                         "ipopt.max_iter": 3000, "ipopt.sb": "yes"})
+    s = np.concatenate([[0.0], np.cumsum(l0)]) / l0.sum()
+    u0, v0 = uA + (uB - uA) * s, vA + (vB - vA) * s
+    r = nlp(x0=np.concatenate([u0[1:-1], v0[1:-1], np.zeros(n)]), ubg=0.0,
+            lbx=np.concatenate([np.full(n - 1, umin), np.zeros(n - 1), np.zeros(n)]),
+            ubx=np.concatenate([np.full(n - 1, umax), np.full(2 * n - 1, np.inf)]))
+    if not nlp.stats()["success"]:
+        raise RuntimeError(f"chain_equilibrium: IPOPT {nlp.stats()['return_status']}")
+    xo = np.array(r["x"]).ravel()
+    uo, vo = xo[:n - 1], xo[n - 1:2 * n - 2]
+    return np.column_stack([uo * ca - vo * sa, uo * sa + vo * ca]).ravel()
+
+
+def chain_equilibrium(L, w, EA, P, anchor_height, X, Z, links=800, tol=1e-8, slope_deg=0.0,
+                      anchor_stop=False, foot_stop=False):
     """Static equilibrium of the discretised elastic chain over a frictionless seabed.
 
     An independent reference for :mod:`symmoor.catenary` (no code of it): segments ``L``, ``w``,
@@ -59,7 +93,17 @@ def chain_equilibrium(L, w, EA, P, anchor_height, X, Z, links=800, tol=1e-8, slo
     (height above the seabed's point below the anchor), arc length from the anchor, end forces in ``symmoor.catenary``'s
     convention (the line's tension components at its ends, taking each end node's lumped weight
     into the line), the seabed reaction per node [N], the node index of each connection and the
-    least link tension (> 0: no link went slack, so the tension-only model is the chain)."""
+    least link tension (> 0: no link went slack, so the tension-only model is the chain).
+
+    ``anchor_stop``: a wall normal to the seabed through the seabed point below the anchor (a
+    second penalty spring on the nodes behind it), so what slides down a frictionless slope toward
+    the anchor gathers there instead of passing it: the pile at the anchor of a sliding line
+    (``reaction_stop`` then gives the wall's reaction per node [N], along the slope).
+    ``foot_stop``: the same wall through the seabed point below the fairlead, facing the anchor
+    (what slides down a seabed falling toward the fairlead gathers at the foot of its hang). Newton pays
+    a heap out one link per step (a slack link has no stiffness), so the start is then the same
+    energy minimised by IPOPT with hard seabed and wall bounds (:func:`_ipopt_start`), which
+    Newton polishes (the minimum does not depend on the start: the energy is convex)."""
     from scipy.linalg import LinAlgError, solveh_banded
 
     ha, hB = anchor_height, Z + anchor_height
@@ -93,21 +137,28 @@ def chain_equilibrium(L, w, EA, P, anchor_height, X, Z, links=800, tol=1e-8, slo
         else:
             hi = sag
     v = np.column_stack([xs, chord - hi * bump])[1:-1].ravel()
-
+    umin = 0.0 if anchor_stop else -np.inf  # the walls: bounds on the along-slope coordinate
+    umax = X / ca if foot_stop else np.inf
+    walls = anchor_stop or foot_stop
+    if walls:                                # a heap gathers slowly under Newton (one link leaves it
+        v = _ipopt_start(l0, kk, load, ha, hB, X, ca, sa, umin, umax)    # per step): from IPOPT
     def parts(v):
         p = np.vstack([[0.0, ha], v.reshape(-1, 2), [X, hB]])
         d = np.diff(p, axis=0)
         dl = np.hypot(d[:, 0], d[:, 1])
         e = np.maximum(dl - l0, 0.0)
+        dl = np.where(dl > 0.0, dl, 1.0)     # coincident nodes in a heap: a slack link, no force
         pen = np.minimum(p[:, 1] * ca - p[:, 0] * sa, 0.0)      # distance above the seabed
-        E = 0.5 * np.sum(kk * e * e) + np.sum(load * p[:, 1]) + 0.5 * kc * np.sum(pen * pen)
+        u = p[:, 0] * ca + p[:, 1] * sa
+        back = np.minimum(u - umin, 0.0) + np.maximum(u - umax, 0.0)      # behind a wall
+        E = 0.5 * np.sum(kk * e * e) + np.sum(load * p[:, 1]) + 0.5 * kc * np.sum(pen * pen + back * back)
         f = kk * e                           # link tensions
         fv = (f / dl)[:, None] * d           # force of link i pulling node i toward node i+1
         g = np.zeros((n + 1, 2))
         g[:-1] -= fv
         g[1:] += fv
-        g[:, 1] += load + kc * pen * ca
-        g[:, 0] -= kc * pen * sa
+        g[:, 1] += load + kc * pen * ca + kc * back * sa
+        g[:, 0] += -kc * pen * sa + kc * back * ca
         return E, g[1:-1].ravel(), p, d, dl, e, f, fv
 
     def hessian(p, d, dl, e, f):
@@ -124,6 +175,13 @@ def chain_equilibrium(L, w, EA, P, anchor_height, X, Z, links=800, tol=1e-8, slo
         diag[:, 0, 1] -= on * sa * ca
         diag[:, 1, 0] -= on * sa * ca
         diag[:, 1, 1] += on * ca * ca
+        if walls:
+            u = p[:, 0] * ca + p[:, 1] * sa
+            on = kc * ((u < umin) | (u > umax))
+            diag[:, 0, 0] += on * ca * ca
+            diag[:, 0, 1] += on * sa * ca
+            diag[:, 1, 0] += on * sa * ca
+            diag[:, 1, 1] += on * sa * sa
         D = diag[1:-1]
         ab[3, 0::2] = D[:, 0, 0]
         ab[3, 1::2] = D[:, 1, 1]
@@ -137,7 +195,7 @@ def chain_equilibrium(L, w, EA, P, anchor_height, X, Z, links=800, tol=1e-8, slo
         return ab
 
     k_full = kk
-    for soft in (1e-2, 1e-1, 1.0):                 # continuation in the stiffness, warm-started
+    for soft in (1.0,) if walls else (1e-2, 1e-1, 1.0):   # continuation in the stiffness
         kk = soft * k_full
         kc = 10.0 * kk.max()                 # seabed penalty: penetration ~ R / kc, micrometres
         E, g, p, d, dl, e, f, fv = parts(v)
@@ -175,6 +233,10 @@ def chain_equilibrium(L, w, EA, P, anchor_height, X, Z, links=800, tol=1e-8, slo
         else:
             raise RuntimeError("chain_equilibrium: Newton did not converge")
     reaction = -kc * np.minimum(p[:, 1] * ca - p[:, 0] * sa, 0.0)     # normal to the seabed
+    u = p[:, 0] * ca + p[:, 1] * sa
+    stop = -kc * (np.minimum(u - umin, 0.0) + np.maximum(u - umax, 0.0))    # + toward the fairlead
     return dict(x=p[:, 0], z=p[:, 1], s=s, conn=conn[:-1], reaction=reaction, tension_min=f.min(),
+                residual=np.abs(g).max() / scale,
+                reaction_stop=stop,
                 H_fairlead=fv[-1, 0], V_fairlead=fv[-1, 1] + load[-1],
                 H_anchor=fv[0, 0], V_anchor=fv[0, 1] - load[0])

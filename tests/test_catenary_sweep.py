@@ -630,17 +630,38 @@ def _implied_slide(case, r, ln):
 
     def f(x):
         return _implied_lifted(case, r, start=(x, 1e-300, 0.0, zB))[0]
-    core = ln.buoyant_top(sB)
-    vals = []
-    for x in np.linspace(sB, core, 41)[:-1]:
-        try:
-            vals.append((x, f(x)))
-        except ValueError:
+
+    def tent(s):                                    # height of a tent's top end above its foot
+        lo = ln.lift_off(s)
+        return -1.0 if lo is None else ln.suspended(0.0, -lo[1], lo[0], s, t)[1]
+    # each buoyant element's tent in the pile (zero tension at its feet), from the top: the taut
+    # part may also start below a tent, which then stands over the pile at the foot
+    tents, cur = [], sB
+    while (core := ln.buoyant_top(cur)) is not None:
+        s_hi = brentq(tent, core + 1e-9 * Lt, cur, xtol=1e-13 * Lt)
+        tents.append((ln.lift_off(s_hi)[0], s_hi))
+        cur = tents[-1][0]
+    # f falls with x: the gap below the lowest tent whose top end overshoots holds the root
+    for k in range(len(tents), 0, -1):              # x below tent k - 1 (it stands over the pile)
+        top, bottom = tents[k - 1][0], tents[k][1] if k < len(tents) else 0.0
+        if f(top) <= 0.0:
+            br = (top, bottom)
             break
-    br = next((a, b) for (a, fa), (b, fb) in zip(vals, vals[1:]) if fa * fb <= 0.0)
+    else:                                           # x above the top tent: arches below it, the
+        k, bottom = 0, tents[0][1] if tents else ln.buoyant_top(sB)   # end tension growing from 0
+        vals = []                                   # at the tent's foot (a grid dense there)
+        for x in np.unique(np.concatenate([np.linspace(bottom, sB, 41), bottom + (sB - bottom) *
+                                           np.geomspace(1e-12, 1.0, 41)]))[::-1][:-1]:
+            try:
+                vals.append((x, f(x)))
+            except ValueError:
+                break
+            if len(vals) > 1 and vals[-1][1] * vals[-2][1] <= 0.0:
+                break
+        br = next((a, b) for (a, fa), (b, fb) in zip(vals, vals[1:]) if fa * fb <= 0.0)
     x = brentq(f, br[1], br[0], xtol=1e-14 * Lt)
     dX, dZ, HA, VA, g = _implied_lifted(case, r, start=(x, 1e-300, 0.0, zB))
-    return dX, dZ, HA, VA, g + sB - x
+    return dX, dZ, HA, VA, g + sB - x - sum(b - a for a, b in tents[:k])
 
 
 def _closure_lifted(case, r):
@@ -680,7 +701,7 @@ def _lifted_sweep(cases, title):
         Lt = sum(L)
         T = math.hypot(r.H_fairlead, r.V_fairlead) + sum(abs(a * b) for a, b in zip(w, L)) + 1.0
         if "arch" in r.branch or (r.branch.endswith("tent") and not r.branch.startswith("slack")) \
-                or r.branch == "U-shape":
+                or r.branch == "U-shape" or r.branch.endswith("tent over the pile"):
             dX, dZ, HA, VA, g = _closure_lifted(case, r)
             worstG = max(worstG, abs(g - r.grounded_length) / Lt)
         else:
@@ -864,10 +885,10 @@ def test_random_sweep_arch_at_a_clump_frictionless_slopes():
     falling toward the fairlead, a slack line slides to the foot of the fairlead's hang and piles
     there, its taut part lifting an arch over the buoy (``slack, piled at the fairlead, lifted
     arch``); rising, the part where the tension runs out slides to the anchor and piles there, the
-    buoy standing over the pile as a tent. Closure by the test's walk (for the slide its own 1-D
-    solve for the start of the taut part, the anchor force and grounded length compared). The one
-    refusal left (docs/catenary.md): on a rising seabed, a clump where the arch leaves the seabed
-    whose resting part would slide down (its share of the slope weight exceeds the arch's pull)."""
+    buoy standing over the pile as a tent, and a clump where the arch leaves the seabed whose
+    resting part would slide down rests at that pile (``tests/test_catenary_slide_pile.py``).
+    Closure by the test's walk (for the slide its own 1-D solve for the start of the taut part, the
+    anchor force and grounded length compared). Zero refusals."""
     from symmoor.catenary_scalar import Line, solve
     cases = _clump_lift_cases(np.random.default_rng(20261219), 240, slope_deg=3.0, cbs=(0.0,))
     ok, refused = [], []
@@ -879,10 +900,7 @@ def test_random_sweep_arch_at_a_clump_frictionless_slopes():
         except CatenaryError as err:
             refused.append((c, str(err)))
     counts = _lifted_sweep(ok, "arches over a buoy next to a clump, frictionless seabed +-3 deg")
-    print(f"  refused: {len(refused)} (a clump at the arch's lift-off that would slide, rising seabed)")
-    for c, msg in refused:
-        assert c[6] > 0.0 and "would take all the seabed tension below it" in msg, msg
-    assert len(refused) <= 0.02 * len(cases)
+    assert not refused, refused[0]
     assert counts["slack, piled at the fairlead, lifted arch"] >= 30 and counts["touchdown, lifted arch"] >= 50
     # the anchor force's derivative of the slide (H = 0 at the fairlead) against central differences
     n = 0
