@@ -358,10 +358,24 @@ def test_random_sweep_slide_with_a_tent_over_the_pile():
     assert counts[TENT_PILE] >= 30 and counts[SLIDE_ARCH] >= 30
 
 
+def _rising_clump_cases(seed):
+    """The 600 clump/buoy lines of the sweep (``_clump_lift_cases``, frictionless, slopes within
+    +-3 deg) with each slope mapped to 0.5-3 deg rising toward the fairlead (the fairlead kept at
+    its height above the seabed): the sample that measured the refusal of A (7 of 3600 then)."""
+    out = []
+    for L, w, EA, P, cb, ha, slope, X, Z in _clump_lift_cases(np.random.default_rng(seed), 600, slope_deg=3.0,
+                                                              cbs=(0.0,)):
+        up = 0.5 + abs(slope) * 2.5 / 3.0
+        Z += X * (math.tan(math.radians(up)) - math.tan(math.radians(slope)))
+        out.append((L, w, EA, P, cb, ha, up, X, Z))
+    return out
+
+
 @pytest.mark.studies
 def test_random_sweep_slide_pile_wide():
-    """Heavier: 3000 clump-at-the-pile lines (seeds 40-44) and 1000 slides with tents (seeds
-    45-46); zero refusals, closure by the sweep's walk (docs/catenary.md quotes the counts)."""
+    """Heavier: 3000 clump-at-the-pile lines (seeds 40-44), 1000 slides with tents (seeds 45-46) and
+    3600 clump/buoy lines on frictionless seabeds rising 0.5-3 deg (seeds 2-7); zero refusals,
+    closure by the sweep's walk (docs/catenary.md quotes the counts)."""
     counts = collections.Counter()
     for seed in range(40, 45):
         counts += _lifted_sweep(_clump_pile_cases(np.random.default_rng(seed), 600), f"clump at the pile, seed {seed}")
@@ -369,3 +383,8 @@ def test_random_sweep_slide_pile_wide():
         counts += _lifted_sweep(_slide_tent_cases(np.random.default_rng(seed), 500), f"slide with tents, seed {seed}")
     print(f"total {dict(counts)}")
     assert sum(counts.values()) == 4000
+    rising = collections.Counter()
+    for seed in range(2, 8):
+        rising += _lifted_sweep(_rising_clump_cases(seed), f"clump/buoy lines rising 0.5-3 deg, seed {seed}")
+    print(f"rising 0.5-3 deg: {dict(rising)}")
+    assert sum(rising.values()) == 3600
