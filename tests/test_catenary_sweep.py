@@ -799,7 +799,8 @@ def _lifted_sweep(cases, title):
             worstG = max(worstG, abs(g - r.grounded_length) / Lt)
         else:
             dX, dZ, HA, VA = _implied(case, r)
-        if r.branch.startswith("slack") and "tent" in r.branch and not ha:
+        if r.branch.startswith("slack") and "tent" in r.branch and not ha \
+                and not r.branch.startswith("slack, piled"):    # (a slide: its own walk above)
             g, VA = _slack_tents(case, r)
             worstG = max(worstG, abs(g - r.grounded_length) / Lt)
         worst = max(worst, math.hypot(dX, dZ) / Lt)
