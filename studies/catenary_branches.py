@@ -75,6 +75,11 @@ ARCH_CASES = [
      [seg(200, CH), PointBody(2e5), seg(80, CH), PointBody(-2e5), seg(500, CH)], 730, 100, {"anchor_height": 50.0}),
     ("anchor 50 m up: stretch lying up to the clump",
      [seg(200, CH), PointBody(2e5), seg(80, CH), PointBody(-2e5), seg(500, CH)], 715, 100, {"anchor_height": 50.0}),
+    ("slope +4 deg, frictionless: clump slid to the anchor's pile",
+     [seg(200, CH), PointBody(4e5), seg(60, CH), PointBody(-1.5e5), seg(600, CH)], 510, 100 + 510 * T(4),
+     {"seabed_slope_deg": 4.0}),
+    ("slope -3 deg, frictionless: tent over the pile at the foot",
+     [seg(400, CH), PointBody(-5e4), seg(400, CH)], 200, 100 - 200 * T(3), {"seabed_slope_deg": -3.0}),
 ]
 
 
