@@ -388,3 +388,31 @@ def test_random_sweep_slide_pile_wide():
         rising += _lifted_sweep(_rising_clump_cases(seed), f"clump/buoy lines rising 0.5-3 deg, seed {seed}")
     print(f"rising 0.5-3 deg: {dict(rising)}")
     assert sum(rising.values()) == 3600
+
+
+@pytest.mark.studies
+def test_raised_anchor_on_a_rising_frictionless_seabed_refusals_by_reason():
+    """What stays refused (docs/catenary.md): the heavy-clump lines of ``_clump_pile_cases`` (seed
+    7) with the anchor raised 2-10 % of the length (no friction then) and spans 90-100 % of the
+    reach. A clump whose resting part would slide there would slide down to the raised anchor's
+    hang, and a slack part of a U-shape slides off the slope (folded past the anchor): not covered,
+    each refusal names one of these two reasons."""
+    rng = np.random.default_rng(5)
+    counts, reasons = collections.Counter(), collections.Counter()
+    for L, w, EA, P, _, ha, slope, X, Z in _clump_pile_cases(np.random.default_rng(7), 400):
+        Lt = sum(L)
+        ha = rng.uniform(0.02, 0.1) * Lt
+        hB = Z - X * math.tan(math.radians(slope))
+        X = rng.uniform(0.9, 1.0) * math.sqrt(max(Lt * Lt - (hB - ha) ** 2, 0.0))
+        try:
+            r = solve_line(_items(L, w, EA, P), X, hB - ha + X * math.tan(math.radians(slope)), 0.0,
+                           anchor_height=ha, seabed_slope_deg=slope, n_points=2)
+            counts[r.branch] += 1
+        except CatenaryError as err:
+            msg = str(err)
+            why = ("clump would take all the seabed tension" if "would take all the seabed tension" in msg
+                   else "tension falls to zero inside a U-shape (slides)")
+            assert "would take all the seabed tension" in msg or "the line would slide" in msg, msg
+            reasons[why] += 1
+    print(f"\nraised anchor, rising frictionless seabed: {dict(counts)}; refused: {dict(reasons)}")
+    assert sum(counts.values()) + sum(reasons.values()) == 400
