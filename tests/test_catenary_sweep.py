@@ -715,15 +715,12 @@ def _implied_slide(case, r, ln):
     def f(x):
         return _implied_lifted(case, r, start=(x, 1e-300, 0.0, zB))[0]
 
-    def tent(s):                                    # height of a tent's top end above its foot
-        lo = ln.lift_off(s)
-        return -1.0 if lo is None else ln.suspended(0.0, -lo[1], lo[0], s, t)[1]
     # each buoyant element's tent in the pile (zero tension at its feet), from the top: the taut
     # part may also start below a tent, which then stands over the pile at the foot
     tents, cur = [], sB
     while (core := ln.buoyant_top(cur)) is not None:
-        s_hi = brentq(tent, core + 1e-9 * Lt, cur, xtol=1e-13 * Lt)
-        tents.append((ln.lift_off(s_hi)[0], s_hi))
+        s_lo, s_hi, _, _ = ln.tent(core, cur, t)      # (also a tent ending at a clump)
+        tents.append((s_lo, s_hi))
         cur = tents[-1][0]
     # f falls with x: the gap below the lowest tent whose top end overshoots holds the root
     for k in range(len(tents), 0, -1):              # x below tent k - 1 (it stands over the pile)
