@@ -295,6 +295,17 @@ def test_tent_over_the_pile_into_the_arch():
     assert {a.branch, b.branch} == {TENT_PILE, SLIDE_ARCH}
     assert np.abs(_vec(a) - _vec(b)).max() <= 1e-6 * a.tension
     line = Line(*case[:7])
+    # the anchor force's one-sided derivatives at the boundary: on the tent's side that of the taut
+    # part, d(T cos a)/dX = q / (1 + q x / EA) (x its length, q = w sin a), smaller on the arch's
+    kink = []
+    for r in (a, b):
+        X = r.profile[1][-1]
+        kink.append((r.branch, solve(line, X, _z(case, X)).dA[0][0]))
+    q = 1000.0 * math.sin(math.radians(-B_SLOPE))
+    tent = dict(kink)[TENT_PILE]
+    x = 375.0                                    # the taut part reaches the tent's anchor-side foot
+    assert tent == pytest.approx(q / (1.0 + q * x / 1e9), rel=1e-6)
+    assert 0.0 < dict(kink)[SLIDE_ARCH] < 0.5 * tent
     X, Z = 300.0, _z(case, 300.0)
     sol = solve(line, X, Z)
     h = 1e-3
