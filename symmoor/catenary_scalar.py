@@ -2059,9 +2059,14 @@ def _bed_walk(line, T, gT, s_top, g_top, x, gx, z, gz, sp, pieces, flags):
             # (as the pile's own), and the arch leaves the seabed at it (the clump at the pile)
             r["T_lo"], r["gT_lo"] = 0.0, [0.0] * m
             line.clump_pile = True
-        elif r["rest"] is not None and r["T_lo"] <= 0.0:
-            raise NotCovered(f"the clump weight at connection {r['rest'][0] + 1}, where an arch leaves the "
-                             "seabed, would take all the seabed tension below it (not covered)")
+        elif r["rest"] is not None and r["T_lo"] <= 0.0:     # (a raised anchor: no friction, no pile)
+            back = line.mirrored                  # solved from the user's fairlead
+            c = line.n - 1 - r["rest"][0] if back else r["rest"][0] + 1
+            raise NotCovered(f"the clump weight at connection {c}, "
+                             "where an arch leaves the seabed, would take all the seabed tension below it: "
+                             "its resting part would slide down the slope toward the raised "
+                             f"{'fairlead' if back else 'anchor'}, the line below it slack, with nothing to "
+                             "stop it (not covered)")
         if line.ha > 0.0 and (r["clipped"] or (_first_buoyant(line, r["s_lo"]) is None and _u_hang(
                 line, r["T_lo"], r["gT_lo"], r["s_lo"], r["gs_lo"], set(), False, r["rest"]) is None)):
             # the raised anchor's hang reaches the arch: one suspended piece from the anchor
