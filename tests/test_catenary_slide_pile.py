@@ -427,3 +427,31 @@ def test_raised_anchor_on_a_rising_frictionless_seabed_refusals_by_reason():
             reasons[why] += 1
     print(f"\nraised anchor, rising frictionless seabed: {dict(counts)}; refused: {dict(reasons)}")
     assert sum(counts.values()) + sum(reasons.values()) == 400
+
+
+@pytest.mark.studies
+def test_sampled_piles_are_the_chain_equilibrium():
+    """The first 8 frictionless lines of each new branch in the heavy samples (seeds 40 and 45)
+    against the discrete chain (1600 links, the wall at the anchor / at the foot of the hang):
+    clump at the pile, fairlead forces within 1e-4 of T (measured up to 3.9e-5); tent over the pile,
+    fairlead V within half a link's weight (the chain's lowest hanging node rests in the pile;
+    measured up to 0.36) and the anchor's H within a link's along-slope weight (its taut part ends
+    at a node; measured up to 0.07 of a link's weight)."""
+    for cases, branch, wall in ((_clump_pile_cases(np.random.default_rng(40), 600), CLUMP_PILE, "anchor_stop"),
+                                (_slide_tent_cases(np.random.default_rng(45), 500), TENT_PILE, "foot_stop")):
+        n = 0
+        for case in cases:
+            L, w, EA, P, cb, ha, slope, X, Z = case
+            r = _solve(case)
+            if r.branch != branch or cb or n == 8:
+                continue
+            n += 1
+            o = chain_equilibrium(L, w, EA, P, ha, X, Z, links=1600, slope_deg=slope, **{wall: True})
+            if branch == CLUMP_PILE:
+                assert abs(o["H_fairlead"] - r.H_fairlead) <= 1e-4 * r.tension
+                assert abs(o["V_fairlead"] - r.V_fairlead) <= 1e-4 * r.tension
+            else:
+                link = max(abs(v) for v in w) * sum(L) / 1600
+                assert abs(o["V_fairlead"] - r.V_fairlead) <= 0.5 * link
+                assert abs(o["H_anchor"] - r.H_anchor) <= link * math.sin(math.radians(-slope))
+        assert n == 8
