@@ -1015,6 +1015,12 @@ def _susp_solution(line: Line, X, Z, guess=None):
         dA_ha = (dHA + gHA[0] * dB_ha[0] + gHA[1] * dB_ha[1], dVA + gVA[0] * dB_ha[0] + gVA[1] * dB_ha[1])
     if flags:
         raise NotCovered(_flag_text(line, sorted(flags)))
+    if line.ha > 0.0 and (line.tents or any(p[0] == "pile" for p in pieces)):
+        # a tent or a pile needs the seabed tension to run out: with a raised anchor (no friction)
+        # the zero-tension part would slide; the seabed run below it would end at the anchor
+        # (in mid-water, the anchor height ignored), an answer to another problem
+        raise NotCovered("the tension on the seabed falls to zero inside a U-shaped line on a "
+                         "frictionless slope (the line would slide)")
     rests = any(p[0] == "clump" and p[2] > 0.0 for p in pieces)      # a clump alone on the seabed
     kind = "suspended" if grounded == 0.0 and not rests else ("U-shape" if line.ha > 0.0 else "touchdown")
     if line.arches or line.tents:
