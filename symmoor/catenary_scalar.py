@@ -977,6 +977,8 @@ def _susp_solution(line: Line, X, Z, guess=None):
                 starts.insert(0, (kx * X, v.V))
         except NotCovered:
             pass
+    if X > 0.0:     # last resort: V along the chord (a heavy chain below a strong buoy misleads V0)
+        starts.append((H0, H0 * Z / X + 0.5 * line.W))
     it_total = 0
     line.stalls = []
     fold = line.lift and line.ha == 0.0 and line.cbe > 0.0 and line.held

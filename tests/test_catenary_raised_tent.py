@@ -33,3 +33,33 @@ def test_raised_anchor_tent_on_a_frictionless_slope_is_refused(h):
     flat = (np.abs(np.diff(z) - np.diff(x) * math.tan(math.radians(5.0))) < 1e-9) & lying
     assert np.all(gap[1:][flat] < 1e-6), "a lying stretch off the seabed"
     assert math.hypot(r.H_anchor, r.V_anchor) > 0.0
+
+
+def _elastic_catenary(H, V_top, length, w, EA):
+    """Span and rise of a suspended elastic segment from its top tension components (Irvine,
+    Cable Structures, 1981, eqs. 2.24-2.25), V decreasing by w per metre downward."""
+    V_bot = V_top - w * length
+    dx = H / w * (math.asinh(V_top / H) - math.asinh(V_bot / H)) + H * length / EA
+    dz = (math.hypot(H, V_top) - math.hypot(H, V_bot)) / w + (V_top ** 2 - V_bot ** 2) / (2 * w * EA)
+    return dx, dz, V_bot
+
+
+@pytest.mark.parametrize("X", [121.6056, 122.0, 122.5])
+def test_near_taut_line_with_a_strong_buoy_solves(X):
+    # chain 62 m / buoy 266 kN / chain 74 m: the line's net weight is -185 kN, the equivalent
+    # uniform line's starting guess has V < 0 and Newton stalled; it was refused ("no vertical
+    # tent ... closes") near taut, solved at 121.45 m (red-team finding, issue 11).
+    segs = [{"length": 62.33250094585806, "w": 1152.4900662444252, "EA": 1944072628.0554762},
+            {"buoyancy": 266356.2711144937},
+            {"length": 74.16380858603407, "w": 122.78610088321601, "EA": 1944072628.0554762}]
+    Z = 60.12013649444087
+    r = solve_line(segs, X, Z, 0.0)
+    assert r.branch == "suspended"
+    # independent closure: walk down from the fairlead with the returned forces
+    H = r.H_fairlead
+    dx1, dz1, Vb = _elastic_catenary(H, r.V_fairlead, segs[2]["length"], segs[2]["w"], segs[2]["EA"])
+    Vb += segs[1]["buoyancy"]                       # the buoy pushes up: V below it is larger
+    dx0, dz0, VA = _elastic_catenary(H, Vb, segs[0]["length"], segs[0]["w"], segs[0]["EA"])
+    assert abs(dx0 + dx1 - X) < 1e-9 * X
+    assert abs(dz0 + dz1 - Z) < 1e-9 * X
+    assert abs(VA - r.V_anchor) < 1e-9 * r.tension and abs(H - r.H_anchor) < 1e-9 * r.tension
