@@ -1825,15 +1825,20 @@ def _solve_arch_at_clump(line, err, core, T0, gT0, s_top, g_top, flags, want):
     s_b = _net_below(line, Sc, -Pc)                  # R = 0: ... just above it (if it exists)
     if s_b is None:                                  # lift-off just below the buoyant element
         s_b = bottom - 1e-9 * line.Lt
+    target = 0.0
     if T1 <= 0.0 and Pc > 0.0 and k > 0.0:
         # the friction of the whole clump would take all the tension above it: the arch needs
         # R < P' + T' / k (H_a > 0); at H_a -> 0 it is the tent ending at the clump
-        s_a = _net_below(line, Sc, (T1 - 1e-9 * Pc * k) / k)
-    if Pc <= 0.0 or s_a is None or not (s_a < s_b <= bottom):
-        raise err
+        target = (T1 - 1e-9 * Pc * k) / k
+        s_a = _net_below(line, Sc, target)
     e = [0.0] * m + [1.0]
     z0 = [0.0] * (m + 1)
     gT1e = list(gT1) + [0.0]
+    N0 = _susp_items(line, _range(line, 0.0, z0, Sc, z0), 0.0, z0)[-1][3]    # net weight of [0, Sc]
+    if s_a is None and line.ha == 0.0 and N0 < target:
+        s_a = 0.0                    # too little line below the buoyant element: from the anchor on
+    if Pc <= 0.0 or s_a is None or not (s_a < s_b <= bottom):
+        raise err
 
     def at(s_lo, pieces=None):
         rng = _range(line, s_lo, e, Sc, z0)
@@ -1847,6 +1852,8 @@ def _solve_arch_at_clump(line, err, core, T0, gT0, s_top, g_top, flags, want):
         return dict(x=x, gx=gx, z=z, gz=gz, Ha=Ha, gHa=gHa, R=R, gR=gN,
                     rise=z - t * x, grise=[c - t * b for b, c in zip(gx, gz)])
     fa, fb = at(s_a)["rise"], at(s_b)["rise"]
+    if fa * fb > 0.0 and s_a == 0.0 and at(s_a)["Ha"] > 0.0:
+        return _arch_at_clump_from_anchor(line, err, j, Pc, N0, T1, gT1e, k, m, fa, D, gD, bp, want)
     if fa * fb > 0.0 or at(s_a)["Ha"] <= 0.0:
         raise err
     lo, hi, flo = s_a, s_b, fa
@@ -1876,6 +1883,67 @@ def _solve_arch_at_clump(line, err, core, T0, gT0, s_top, g_top, flags, want):
                 gz=red(r["gz"]), T_lo=Ha / ca, gT_lo=[g / ca for g in gHa], rest=None, clipped=False,
                 VA=Ha * t, gVA=[t * g for g in gHa], Ha=Ha, gHa=gHa, bed_pieces=bp, arch_pieces=ap,
                 top_rest=(j - 1, r["R"]), s_hi=Sc)
+
+
+def _arch_at_clump_from_anchor(line, err, j, Pc, N0, T1, gT1e, k, m, f0, D, gD, bp, want):
+    """The arch over a buoyant element ending at the clump at connection ``j`` with a kink (as
+    :func:`_solve_arch_at_clump`) that reaches the anchor: too little line below the buoyant
+    element to lift off tangentially, so the arch lifts the anchor. Free body of the arch from the
+    anchor to the clump (net weight ``N0 < 0``, no friction in the air): horizontal tension
+    ``H_a``, vertical tension ``V_A = H_a tan a + u`` at the anchor (``u >= 0``: the line leaves the
+    anchor above the seabed's slope) and ``V_A + N0`` at the clump; the clump rests with
+    ``R = P' + N0 + u`` (normal balance) and the balance along the seabed at the clump gives
+    ``H_a / cos a = T' - (N0 + u) k`` as for the arch that lifts off. One unknown ``u`` fixed by the
+    chord along the seabed (zero rise), bracketed between the tangent lift-off at the anchor
+    (``u = 0``, where this joins the arch with a lying stretch at the anchor) and the clump resting
+    whole (``u = -N0``) or ``H_a = 0``. Gradients reduced by implicit differentiation; the dict of
+    :func:`_solve_arch_at_clump` with ``clipped`` (the arch reaches the anchor)."""
+    ca, t = line.ca, line.t
+    S = _prefix(line)
+    Sc = S[j]
+    z0 = [0.0] * (m + 1)
+    rng = _range(line, 0.0, z0, Sc, z0)
+    u_max = -N0 if T1 - N0 * k > 0.0 and T1 > 0.0 else min(-N0, (T1 - 1e-9 * Pc * k) / k - N0)
+
+    def at(u, pieces=None):
+        Ha = ca * (T1 - (N0 + u) * k)
+        gHa = list(gT1e)
+        gHa[m] -= k
+        gHa = [ca * g for g in gHa]
+        V0 = Ha * t + u
+        gV0 = [t * g for g in gHa]
+        gV0[m] += 1.0
+        x, gx, z, gz = line._susp(Ha, gHa, _susp_items(line, rng, V0, gV0), pieces)
+        return dict(x=x, gx=gx, z=z, gz=gz, Ha=Ha, gHa=gHa, V0=V0, gV0=gV0, R=Pc + N0 + u,
+                    rise=z - t * x, grise=[c - t * b for b, c in zip(gx, gz)])
+    if not u_max > 0.0 or at(u_max)["rise"] * f0 > 0.0:
+        raise err
+    lo, hi, flo = 0.0, u_max, f0
+    u = 0.5 * (lo + hi)
+    for _ in range(200):
+        r = at(u)
+        f = r["rise"]
+        if abs(f) <= 1e-13 * line.Lt or hi - lo <= 1e-15 * max(u_max, 1.0):
+            break
+        if (f > 0.0) == (flo > 0.0):
+            lo, flo = u, f
+        else:
+            hi = u
+        d = r["grise"][m]
+        un = u - f / d if d != 0.0 else -1.0
+        u = un if lo < un < hi else 0.5 * (lo + hi)
+    ap = [] if want else None
+    r = at(u, ap)
+    c = r["grise"][m]
+    du = [-r["grise"][i] / c for i in range(m)]
+
+    def red(g):
+        return [g[i] + g[m] * du[i] for i in range(m)]
+    Ha, gHa = r["Ha"], red(r["gHa"])
+    return dict(s_lo=0.0, gs_lo=[0.0] * m, D=D, gD=gD, T=T1, gT=gT1e[:m], x=r["x"], gx=red(r["gx"]),
+                z=r["z"], gz=red(r["gz"]), T_lo=Ha / ca, gT_lo=[g / ca for g in gHa], rest=None,
+                clipped=True, VA=r["V0"], gVA=red(r["gV0"]), Ha=Ha, gHa=gHa, bed_pieces=bp,
+                arch_pieces=ap, top_rest=(j - 1, r["R"]), s_hi=Sc)
 
 
 def branch_name(line, base):

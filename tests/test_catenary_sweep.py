@@ -678,8 +678,9 @@ def _arch_at_clump(ln, c, core, Ta, k, ca, t, Pc=None):
         Ha = ca * (Ta - (Pc + ln.net(s, Sc)) * k)
         xa, za = ln.suspended(Ha, Ha * t, s, Sc, t)
         return za - t * xa
-    a = brentq(lambda s: ln.net(s, Sc), 0.0, bottom, xtol=1e-14 * Lt)          # R = P
-    if Ta < Pc * k:                  # R = P would take all the tension above: from H_a = 0 (a tent)
+    a = brentq(lambda s: ln.net(s, Sc), 0.0, bottom, xtol=1e-14 * Lt) \
+        if ln.net(0.0, Sc) > 0.0 else 0.0                                          # R = P or the anchor
+    if Ta < (Pc + ln.net(a, Sc)) * k:    # R would take all the tension above: from H_a = 0 (a tent)
         a = brentq(lambda s: Ta - (Pc + ln.net(s, Sc)) * k, a, bottom, xtol=1e-14 * Lt)
     b = brentq(lambda s: ln.net(s, Sc) + Pc, a, bottom, xtol=1e-14 * Lt) \
         if ln.net(bottom, Sc) + Pc < 0.0 else bottom                             # R = 0

@@ -264,3 +264,60 @@ def test_tent_over_the_pile_held_by_its_clump():
     assert held(h1) and held(h2) and arch.branch == "touchdown, lifted arch"
     assert h1.H_A == h1.V_A == 0.0
     assert _top_run_tension(h2) == pytest.approx(_rest(h2) * line.sa, rel=1e-5)
+
+
+def _short_anchor_chain(L1, B, C):
+    return Line([L1, 40.0, 600.0], [W] * 3, [EA] * 3, [-B, C])
+
+
+@pytest.mark.parametrize("L1, B, C, X", [(60.0, 150e3, 100e3, 660.0), (20.0, 150e3, 200e3, 640.0)])
+def test_arch_from_the_anchor_ending_at_a_clump_against_the_discrete_chain(L1, B, C, X):
+    """Too little chain below the buoy to balance its lift (60 m or 20 m, the buoy 150 kN, the
+    chain to the clump 40 m): the arch over the buoy ending at the clump reaches the anchor and
+    lifts it (refused before: "not covered: the arch ... would end at the clump ..."). Against the
+    discrete chain (Richardson from 400 and 800 links): end forces within 2e-5 of T, the clump's
+    reaction within 1e-4 of its weight."""
+    line = _short_anchor_chain(L1, B, C)
+    sol = solve(line, X, 60.0)
+    assert sol.branch == "touchdown, arch from the anchor" and sol.V_A > 0.0
+    L, w = line.L, line.w
+    o1, o2 = (chain_equilibrium(L, w, line.EA, line.P, 0.0, X, 60.0, links=k) for k in (400, 800))
+    T = math.hypot(sol.H, sol.V)
+    for f, key in zip((sol.H, sol.V, sol.H_A, sol.V_A), ("H_fairlead", "V_fairlead", "H_anchor", "V_anchor")):
+        assert abs(f - (4.0 * o2[key] - o1[key]) / 3.0) <= 2e-5 * T, key
+    c = o2["conn"][1]
+    rest = o2["reaction"][c] - 0.5 * w[2] * (o2["s"][c + 1] - o2["s"][c])
+    assert abs(rest - _rest(sol)) <= 1e-4 * C, (rest, _rest(sol))
+
+
+def test_arch_ending_at_a_clump_reaches_the_anchor_continuously():
+    """The arch ending at the clump lifts off tangentially from a stretch lying at the anchor
+    (with less chain below the buoy than it lifts: the lift-off bracket starts at the anchor),
+    until the stretch shrinks to nothing and the arch lifts the anchor: forces continuous there."""
+    line = _short_anchor_chain(60.0, 150e3, 100e3)
+    Xa, Xb = 600.0, 660.0
+    a, b = solve(line, Xa, 60.0), solve(line, Xb, 60.0)
+    assert (a.branch, b.branch) == ("touchdown, lifted arch", "touchdown, arch from the anchor")
+    assert _rest(a) is not None and _rest(b) is not None
+    for _ in range(40):
+        m = 0.5 * (Xa + Xb)
+        if solve(line, m, 60.0).branch == a.branch:
+            Xa = m
+        else:
+            Xb = m
+    a, b = solve(line, Xa, 60.0), solve(line, Xb, 60.0)
+    fa, fb = np.array([a.H, a.V, a.H_A, a.V_A]), np.array([b.H, b.V, b.H_A, b.V_A])
+    assert abs(fa - fb).max() <= 1e-6 * abs(fa).max(), (fa, fb)
+
+
+@pytest.mark.parametrize("X", [600.0, 660.0], ids=["lying stretch at the anchor", "from the anchor"])
+def test_arch_ending_at_a_clump_near_the_anchor_stiffness(X):
+    line = _short_anchor_chain(60.0, 150e3, 100e3)
+    r = solve(line, X, 60.0)
+    d = 1e-4
+    fd = np.empty((2, 2))
+    for j, (dx, dz) in enumerate([(d, 0.0), (0.0, d)]):
+        p, m = solve(line, X + dx, 60.0 + dz), solve(line, X - dx, 60.0 - dz)
+        assert p.branch == m.branch == r.branch
+        fd[:, j] = [(p.H - m.H) / (2 * d), (p.V - m.V) / (2 * d)]
+    assert np.allclose(r.K, fd, rtol=1e-5, atol=1e-5 * np.abs(fd).max()), (r.K, fd)
