@@ -1857,32 +1857,41 @@ def _solve_arch_at_clump(line, err, core, T0, gT0, s_top, g_top, flags, want):
     if fa * fb > 0.0 or at(s_a)["Ha"] <= 0.0:
         raise err
     lo, hi, flo = s_a, s_b, fa
-    s_lo = 0.5 * (lo + hi)
-    for _ in range(200):
-        r = at(s_lo)
-        f = r["rise"]
-        if abs(f) <= 1e-13 * line.Lt or hi - lo <= 1e-15 * line.Lt:
-            break
-        if (f > 0.0) == (flo > 0.0):
-            lo, flo = s_lo, f
-        else:
-            hi = s_lo
-        d = r["grise"][m]
-        sn = s_lo - f / d if d != 0.0 else -1.0
-        s_lo = sn if lo < sn < hi else 0.5 * (lo + hi)
-    ap = [] if want else None
-    r = at(s_lo, ap)
-    c = r["grise"][m]
-    ds = [-r["grise"][i] / c for i in range(m)]
-
-    def red(g):
-        return [g[i] + g[m] * ds[i] for i in range(m)]
+    s_lo, r, ap, red, ds = _close_rise(at, lo, hi, flo, m, 1e-13 * line.Lt, 1e-15 * line.Lt, want)
     Ha, gHa = r["Ha"], red(r["gHa"])
     r["gR"] = [a + b for a, b in zip(r["gR"], gPc)]
     return dict(s_lo=s_lo, gs_lo=ds, D=D, gD=gD, T=T1, gT=gT1, x=r["x"], gx=red(r["gx"]), z=r["z"],
                 gz=red(r["gz"]), T_lo=Ha / ca, gT_lo=[g / ca for g in gHa], rest=None, clipped=False,
                 VA=Ha * t, gVA=[t * g for g in gHa], Ha=Ha, gHa=gHa, bed_pieces=bp, arch_pieces=ap,
                 top_rest=(j - 1, r["R"]), s_hi=Sc)
+
+
+def _close_rise(at, lo, hi, flo, m, ftol, xtol, want):
+    """Root of ``at(v)["rise"]`` in ``[lo, hi]`` (``flo`` its sign at ``lo``): Newton steps on
+    ``grise[m]`` kept inside the shrinking bracket, bisection otherwise. Returns ``(v, at(v) with
+    its pieces, pieces, red, dv)``: ``red`` reduces an ``m + 1`` gradient to the caller's ``m``
+    unknowns by implicit differentiation of the zero rise, ``dv`` the root's gradient."""
+    v = 0.5 * (lo + hi)
+    for _ in range(200):
+        r = at(v)
+        f = r["rise"]
+        if abs(f) <= ftol or hi - lo <= xtol:
+            break
+        if (f > 0.0) == (flo > 0.0):
+            lo, flo = v, f
+        else:
+            hi = v
+        d = r["grise"][m]
+        vn = v - f / d if d != 0.0 else -1.0
+        v = vn if lo < vn < hi else 0.5 * (lo + hi)
+    ap = [] if want else None
+    r = at(v, ap)
+    c = r["grise"][m]
+    dv = [-r["grise"][i] / c for i in range(m)]
+
+    def red(g):
+        return [g[i] + g[m] * dv[i] for i in range(m)]
+    return v, r, ap, red, dv
 
 
 def _arch_at_clump_from_anchor(line, err, j, Pc, N0, T1, gT1e, k, m, f0, D, gD, bp, want):
@@ -1919,26 +1928,7 @@ def _arch_at_clump_from_anchor(line, err, j, Pc, N0, T1, gT1e, k, m, f0, D, gD, 
     if not u_max > 0.0 or at(u_max)["rise"] * f0 > 0.0:
         raise err
     lo, hi, flo = 0.0, u_max, f0
-    u = 0.5 * (lo + hi)
-    for _ in range(200):
-        r = at(u)
-        f = r["rise"]
-        if abs(f) <= 1e-13 * line.Lt or hi - lo <= 1e-15 * max(u_max, 1.0):
-            break
-        if (f > 0.0) == (flo > 0.0):
-            lo, flo = u, f
-        else:
-            hi = u
-        d = r["grise"][m]
-        un = u - f / d if d != 0.0 else -1.0
-        u = un if lo < un < hi else 0.5 * (lo + hi)
-    ap = [] if want else None
-    r = at(u, ap)
-    c = r["grise"][m]
-    du = [-r["grise"][i] / c for i in range(m)]
-
-    def red(g):
-        return [g[i] + g[m] * du[i] for i in range(m)]
+    _, r, ap, red, _ = _close_rise(at, lo, hi, flo, m, 1e-13 * line.Lt, 1e-15 * max(u_max, 1.0), want)
     Ha, gHa = r["Ha"], red(r["gHa"])
     return dict(s_lo=0.0, gs_lo=[0.0] * m, D=D, gD=gD, T=T1, gT=gT1e[:m], x=r["x"], gx=red(r["gx"]),
                 z=r["z"], gz=red(r["gz"]), T_lo=Ha / ca, gT_lo=[g / ca for g in gHa], rest=None,
