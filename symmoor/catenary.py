@@ -739,7 +739,11 @@ def _solve_scalar(L, w, EA, P, span_x, span_z, cb, max_strain, anchor_height, se
         sol = _cs.solve(line, X, Z, max_strain)
     except _cs.NotCovered as err:
         what = _describe(X, Z, L, w, EA, P, anchor_height, seabed_slope_deg)
-        raise CatenaryError(f"no catenary solution for {what}: {err}") from None
+        why = str(err)
+        if not any(w) and not any(P) and sum(L) > math.hypot(X, Z):
+            why = (f"a weightless line ({sum(L):g} m) longer than its chord ({math.hypot(X, Z):g} m) is slack "
+                   "with no tension and no determined shape (give w != 0 or a span the line reaches taut)")
+        raise CatenaryError(f"no catenary solution for {what}: {why}") from None
     return _result(line, sol, X, Z, n_points)
 
 

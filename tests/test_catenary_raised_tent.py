@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from symmoor.catenary import CatenaryError, solve_line
+from symmoor.catenary import CatenaryError, solve_line, solve_segment
 
 # chain / buoyant segment / chain, anchor raised above a seabed rising 5 deg toward the fairlead
 SEGS = [{"length": 51.56480319428942, "w": 1839.7528918990247, "EA": 2607752495.0893908},
@@ -63,3 +63,12 @@ def test_near_taut_line_with_a_strong_buoy_solves(X):
     assert abs(dx0 + dx1 - X) < 1e-9 * X
     assert abs(dz0 + dz1 - Z) < 1e-9 * X
     assert abs(VA - r.V_anchor) < 1e-9 * r.tension and abs(H - r.H_anchor) < 1e-9 * r.tension
+
+
+@pytest.mark.parametrize("X, Z", [(200.0, 50.0), (300.0, 300.0)])
+def test_weightless_slack_line_refusal_says_why(X, Z):
+    # a weightless line longer than its chord carries no tension and takes any shape
+    # (docs/catenary.md, "Refused"); the refusal used to say only "no equilibrium found ...
+    # (240 Newton iterations)"
+    with pytest.raises(CatenaryError, match="weightless line .* longer than its chord"):
+        solve_segment(X, Z, 300.0 if Z < 100 else 500.0, 5e8, 0.0)
