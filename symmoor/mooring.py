@@ -264,8 +264,11 @@ def _points(t: Table, segs) -> tuple:
                             f"segments (1 to {len(segs) - 1} of {len(segs)})")
         given = [k for k in ("weight", "buoyancy") if k in pt]
         if len(given) != 1:
+            # name what was given instead (a misspelt key), not only "none"
+            other = [k for k in pt.unused() if not k.endswith(".name")] if not given else []
+            got = ', '.join(given) or 'none' + (f"; unknown field(s) {', '.join(other)}" if other else "")
             raise CaseError(f"{pt.where}: give one of weight_kN / weight_kips or buoyancy_kN / "
-                            f"buoyancy_kips (got {', '.join(given) or 'none'})")
+                            f"buoyancy_kips (got {got})")
         v = pt.number(given[0], positive=True, unit_hint="kN")
         out.append((i, PointBody(v if given[0] == "weight" else -v, pt.text("name", f"point{len(out) + 1}"))))
     return tuple(out)
@@ -336,6 +339,15 @@ def _anchor_radius(items, h0, pretension, cb, ha=0.0, slope=0.0):
     r = np.linspace(lo, hi, 64)
     sol = solve_line_grid(list(items), r, h0, cb, raise_on_failure=False, **geo)
     T = np.where(sol.converged, sol.tension, np.nan)
+    if not np.any(np.isfinite(T)):
+        mid = float(r[len(r) // 2])
+        try:
+            solve_line(list(items), mid, h0, cb, **geo)
+            why = "the grid solve failed"
+        except CatenaryError as err:
+            why = str(err)
+        raise CatenaryError(f"no fairlead-anchor distance from {lo:g} to {hi:g} m gives a static "
+                            f"equilibrium of this line at fairlead height {h0:g} m (at {mid:g} m: {why})")
     above = np.nonzero(np.isfinite(T) & (T >= pretension))[0]
     if above.size == 0 or above[0] == 0 or not np.isfinite(T[above[0] - 1]):
         raise CatenaryError(f"pretension {pretension:g} N is outside the tensions reachable "

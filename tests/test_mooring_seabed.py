@@ -2,13 +2,15 @@
 
 import tomllib
 
+import warnings
+
 import numpy as np
 import pytest
 
 from symmoor.case import si_table
-from symmoor.catenary import PointBody, solve_line
+from symmoor.catenary import CatenaryError, PointBody, solve_line
 from symmoor.errors import CaseError
-from symmoor.mooring import MooringSpec, pretensions
+from symmoor.mooring import MooringSpec, pretensions, solve_anchor_radius
 from symmoor.tables import build_tables
 from symmoor.units import FT, KIP, KN
 
@@ -111,11 +113,26 @@ def test_points_between_segments():
     assert float(np.hypot(H, V)) == pytest.approx(buoy.lines[0].pretension, rel=1e-4)
 
 
+def test_a_buoy_no_line_can_hold_gets_one_reason():
+    # a 1,000 MN buoy lifts any line: no anchor radius gives the pretension; the error says why
+    # (the refusal of a solve), not "reachable tensions nan to nan N", and numpy warns nothing
+    segs = _mooring().lines[0].segments
+    items = (segs[0], PointBody(-1e9, "buoy"), *segs[1:])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(CatenaryError) as err:
+            solve_anchor_radius(items, 280.0, 2e6)
+    msg = str(err.value)
+    assert "nan" not in msg and "no fairlead-anchor distance" in msg and "strain" in msg
+
+
 @pytest.mark.parametrize("points, line, field", [
     ("[[mooring.point]]\nafter_segment = 2\nweight_kN = 1\n", "", "after_segment"),
     ("[[mooring.point]]\nafter_segment = \"nope\"\nweight_kN = 1\n", "", "nope"),
     ("[[mooring.point]]\nafter_segment = 1\nweight_kN = 1\nbuoyancy_kN = 1\n", "", "weight_kN"),
     ("[[mooring.point]]\nafter_segment = 1\nweight_kN = -1\n", "", "weight"),
+    # a misspelt weight is named, not only "got none"
+    ("[[mooring.point]]\nafter_segment = 1\nweigth_kN = 5\n", "", "weigth_kN"),
     ("", "anchor_height_m = -1", "anchor_height"),
     ("", "seabed_slope_deg = 50", "seabed_slope_deg"),
 ])
