@@ -27,7 +27,7 @@ from .checks.dynamic_lines import dynamic_lines
 from .design import DEFAULT_AE_INF, DEFAULT_E0A, DEFAULT_NATURAL_PERIOD, select_tau
 from .designcheck import write_design
 from .errors import CaseError, RunFailures, SymmoorError
-from .interrupts import install
+from .interrupts import install, pending
 from .io import moordyn
 from .kinematics import DOFS
 from .lineforce import LINE_MODELS
@@ -623,6 +623,12 @@ def main(argv: list[str] | None = None) -> int:
             if p.is_dir():
                 shutil.rmtree(p, ignore_errors=True)
 
+    def interrupted(signum: int) -> int:
+        discard()
+        print("symmoor: interrupted" + (" (SIGTERM)" if signum == 15 else "")
+              + "; no results written", file=sys.stderr)
+        return EXIT_INTERRUPT if signum == 2 else 128 + signum
+
     try:
         if out is not None:
             p = check_output_folder(out, own=("runs.csv",) if args.command == "sweep" else ())
@@ -633,19 +639,24 @@ def main(argv: list[str] | None = None) -> int:
             write_marker(out, args.command)
         return rc
     except KeyboardInterrupt as err:
-        discard()
-        signum = getattr(err, "signum", 2)
-        print("symmoor: interrupted" + (" (SIGTERM)" if signum == 15 else "")
-              + "; no results written", file=sys.stderr)
-        return EXIT_INTERRUPT if signum == 2 else 128 + signum
+        return interrupted(getattr(err, "signum", 2))
     except RunFailures as err:                  # partial result: the folder stays
+        if pending() is not None:
+            return interrupted(pending())
         print(f"symmoor: error: {err}", file=sys.stderr)
         return EXIT_DOMAIN
     except (SymmoorError, ValueError) as err:
+        if pending() is not None:
+            return interrupted(pending())
         discard()
         print(f"symmoor: error: {err}", file=sys.stderr)
         return EXIT_DOMAIN
     except Exception as err:                    # last resort: never a traceback
+        # a signal whose Interrupted was raised inside a C extension's call comes out as that
+        # call's error (e.g. SystemError: "DM.__array__ returned a result with an exception
+        # set"): the signal received decides, as for a KeyboardInterrupt
+        if pending() is not None:
+            return interrupted(pending())
         discard()
         msg = " ".join(str(err).split())[:500]
         print(f"symmoor: internal error: {type(err).__name__}: {msg}", file=sys.stderr)

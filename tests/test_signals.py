@@ -83,3 +83,30 @@ def test_ctrl_c_in_the_worker_pool(tmp_path):
     assert err.strip().splitlines()[-1].startswith("symmoor: interrupted"), err
     assert "Traceback" not in err and "KeyboardInterrupt" not in err, err
     _clean(tmp_path)
+
+
+@pytest.mark.parametrize("error", [SystemError("<function DM.__array__ at 0x7f> returned a result "
+                                               "with an exception set"),
+                                   RuntimeError("Error in Function::call for 'F' [IdasInterface]")])
+def test_a_signal_surfacing_as_another_error_is_an_interrupt(tmp_path, monkeypatch, capsys, error):
+    """SIGTERM whose Interrupted is raised inside a C extension's call reaches the command as that
+    call's error (seen once in CI: SystemError from casadi's DM.__array__): the signal decides,
+    exit 143 and one "interrupted" line, not "internal error" with exit 1."""
+    import symmoor.cli as cli
+    from symmoor import interrupts
+
+    def run_hit_by_sigterm(args):
+        interrupts._PENDING.append(int(signal.SIGTERM))      # what the handler records
+        (tmp_path / "res").mkdir()                           # a folder the run had started
+        raise error
+
+    monkeypatch.setattr(cli, "_run", run_hit_by_sigterm)
+    try:
+        rc = cli.main(["run", "--out", str(tmp_path / "res")])
+    finally:
+        interrupts._PENDING.clear()
+    err = capsys.readouterr().err
+    assert rc == 143, err
+    assert err.strip().splitlines()[-1].startswith("symmoor: interrupted (SIGTERM)"), err
+    assert "internal error" not in err
+    assert not (tmp_path / "res").exists()
