@@ -641,13 +641,13 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt as err:
         return interrupted(getattr(err, "signum", 2))
     except RunFailures as err:                  # partial result: the folder stays
-        if pending() is not None:
-            return interrupted(pending())
+        if (sig := pending()) is not None:
+            return interrupted(sig)
         print(f"symmoor: error: {err}", file=sys.stderr)
         return EXIT_DOMAIN
     except (SymmoorError, ValueError) as err:
-        if pending() is not None:
-            return interrupted(pending())
+        if (sig := pending()) is not None:
+            return interrupted(sig)
         discard()
         print(f"symmoor: error: {err}", file=sys.stderr)
         return EXIT_DOMAIN
@@ -655,8 +655,8 @@ def main(argv: list[str] | None = None) -> int:
         # a signal whose Interrupted was raised inside a C extension's call comes out as that
         # call's error (e.g. SystemError: "DM.__array__ returned a result with an exception
         # set"): the signal received decides, as for a KeyboardInterrupt
-        if pending() is not None:
-            return interrupted(pending())
+        if (sig := pending()) is not None:
+            return interrupted(sig)
         discard()
         msg = " ".join(str(err).split())[:500]
         print(f"symmoor: internal error: {type(err).__name__}: {msg}", file=sys.stderr)
